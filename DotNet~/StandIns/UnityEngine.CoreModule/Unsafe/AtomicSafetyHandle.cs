@@ -1,0 +1,220 @@
+// Mirrors: UnityCsReference 2022.3 Runtime/Export/Jobs/AtomicSafetyHandle.bindings.cs
+// (the subset the stand-in containers need to share one safety record between struct copies).
+// As in Unity, a handle is {versionNode pointer, version}: the node lives in unmanaged memory shared by every copy
+// of a container, and Release bumps the node's version so that all older copies fail their checks.
+// Deviation: only the "deallocated / invalidated" part of the safety system is modelled; the job debugger's
+// reader/writer tracking (scheduling a job that writes a container while another job reads it) is not.
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Runtime.InteropServices;
+using System.Threading;
+
+namespace Unity.Collections.LowLevel.Unsafe
+{
+    /// <summary>Validates access to a native container's buffer (use after dispose, invalidated views).</summary>
+    public struct AtomicSafetyHandle
+    {
+        // Same bit layout as Unity: low bits are permission flags, versions advance by VersionIncrement.
+        internal const int Read = 1 << 0;
+        internal const int Write = 1 << 1;
+        internal const int Dispose = 1 << 2;
+        internal const int TempVersion = 1 << 3;
+        internal const int VersionIncrement = 1 << 4;
+        internal const int VersionMask = ~(VersionIncrement - 1);
+
+        // Stand-in flag, kept out of the version bits: this handle checks the node's secondary version.
+        internal const int SecondaryFlag = TempVersion;
+
+        [NativeDisableUnsafePtrRestriction]
+        internal IntPtr versionNode;
+        internal int version;
+        internal int staticSafetyId;
+
+        /// <summary>Creates a new handle that is valid until <see cref="Release"/> is called.</summary>
+        public static unsafe AtomicSafetyHandle Create()
+        {
+            var node = SafetyNodePool.Rent();
+            return new AtomicSafetyHandle { versionNode = node, version = Volatile.Read(ref ((int*)node)[0]) & VersionMask };
+        }
+
+        /// <summary>Invalidates this handle and every copy of it (and every secondary-version view of it).</summary>
+        public static void Release(AtomicSafetyHandle handle)
+        {
+            CheckNotDefault(handle);
+            if ((handle.version & SecondaryFlag) != 0)
+                throw new InvalidOperationException("A secondary-version view of a safety handle can not be released; release the owner's handle.");
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+            unsafe
+            {
+                var node = (int*)handle.versionNode;
+                Interlocked.Add(ref node[0], VersionIncrement);
+                Interlocked.Add(ref node[1], VersionIncrement);
+            }
+            SafetyNodePool.Return(handle.versionNode);
+        }
+
+        /// <summary>True for <c>default(AtomicSafetyHandle)</c> (a container that was never created).</summary>
+        public static bool IsDefaultValue(in AtomicSafetyHandle handle)
+        {
+            return handle.versionNode == IntPtr.Zero && handle.version == 0;
+        }
+
+        /// <summary>Switches a copy of a handle to the secondary version (views such as NativeList.AsArray()).</summary>
+        public static void UseSecondaryVersion(ref AtomicSafetyHandle handle)
+        {
+            CheckNotDefault(handle);
+            unsafe
+            {
+                var node = (int*)handle.versionNode;
+                handle.version = (Volatile.Read(ref node[1]) & VersionMask) | SecondaryFlag;
+            }
+        }
+
+        /// <summary>Checks write access, then invalidates all secondary-version views (e.g. after a list resize).</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckWriteAndBumpSecondaryVersion(AtomicSafetyHandle handle)
+        {
+            CheckWriteAndThrow(handle);
+            unsafe
+            {
+                Interlocked.Add(ref ((int*)handle.versionNode)[1], VersionIncrement);
+            }
+        }
+
+        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckReadAndThrow(AtomicSafetyHandle handle)
+        {
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+        }
+
+        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckWriteAndThrow(AtomicSafetyHandle handle)
+        {
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+        }
+
+        /// <summary>Throws <see cref="ObjectDisposedException"/> when the handle was released.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckExistsAndThrow(in AtomicSafetyHandle handle)
+        {
+            if (!IsValid(handle))
+                throw new ObjectDisposedException(ObjectName(handle), "The NativeArray has been disposed, it is not allowed to access it");
+        }
+
+        /// <summary>Throws when the handle can not be deallocated (already released).</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckDeallocateAndThrow(AtomicSafetyHandle handle)
+        {
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+        }
+
+        /// <summary>Throws when the secondary data pointer (NativeList.AsArray) may not be taken.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void CheckGetSecondaryDataPointerAndThrow(AtomicSafetyHandle handle)
+        {
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+        }
+
+        /// <summary>True while the handle (and, for a secondary view, its secondary version) is still current.</summary>
+        public static bool IsHandleValid(in AtomicSafetyHandle handle)
+        {
+            return IsValid(handle);
+        }
+
+        /// <summary>Allocates an id under which the owner type's name is reported in safety errors.</summary>
+        public static int NewStaticSafetyId<T>()
+        {
+            lock (s_TypeNames)
+            {
+                s_TypeNames.Add(typeof(T).ToString());
+                return s_TypeNames.Count;
+            }
+        }
+
+        /// <summary>Associates a static safety id (see <see cref="NewStaticSafetyId{T}"/>) with a handle.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        public static void SetStaticSafetyId(ref AtomicSafetyHandle handle, int staticSafetyId)
+        {
+            handle.staticSafetyId = staticSafetyId;
+        }
+
+        static readonly List<string> s_TypeNames = new List<string>();
+
+        static unsafe bool IsValid(in AtomicSafetyHandle handle)
+        {
+            if (handle.versionNode == IntPtr.Zero)
+                return false;
+            var node = (int*)handle.versionNode;
+            int current = (handle.version & SecondaryFlag) != 0 ? Volatile.Read(ref node[1]) : Volatile.Read(ref node[0]);
+            return (current & VersionMask) == (handle.version & VersionMask);
+        }
+
+        static string ObjectName(in AtomicSafetyHandle handle)
+        {
+            if (handle.staticSafetyId > 0)
+            {
+                lock (s_TypeNames)
+                {
+                    if (handle.staticSafetyId <= s_TypeNames.Count)
+                        return s_TypeNames[handle.staticSafetyId - 1];
+                }
+            }
+            return "native container";
+        }
+
+        static void CheckNotDefault(in AtomicSafetyHandle handle)
+        {
+            if (handle.versionNode == IntPtr.Zero)
+                throw new InvalidOperationException("The AtomicSafetyHandle is the default value: the container was never created or its safety handle was never set.");
+        }
+
+        static void ThrowDeallocated(in AtomicSafetyHandle handle)
+        {
+            if (handle.versionNode == IntPtr.Zero)
+                throw new InvalidOperationException($"The {ObjectName(handle)} has no valid safety handle: it was never created (default value) or was created without one.");
+            string name = ObjectName(handle);
+            if ((handle.version & SecondaryFlag) != 0)
+                throw new ObjectDisposedException(name, $"The {name} has been deallocated, it is not allowed to access it (it was a view, e.g. NativeList.AsArray(), invalidated by a change of its owner's length or capacity, or by its disposal).");
+            throw new ObjectDisposedException(name, $"The {name} has been deallocated, it is not allowed to access it");
+        }
+
+        /// <summary>
+        /// Version nodes (two ints: primary and secondary version) in unmanaged memory. Nodes are recycled but never
+        /// freed, and their versions only ever grow, so a stale handle stays invalid after its node is reused.
+        /// </summary>
+        static class SafetyNodePool
+        {
+            static readonly Stack<IntPtr> s_Free = new Stack<IntPtr>();
+
+            internal static IntPtr Rent()
+            {
+                lock (s_Free)
+                {
+                    if (s_Free.Count > 0)
+                        return s_Free.Pop();
+                }
+                var node = Marshal.AllocHGlobal(2 * sizeof(int));
+                unsafe
+                {
+                    ((int*)node)[0] = VersionIncrement;
+                    ((int*)node)[1] = VersionIncrement;
+                }
+                return node;
+            }
+
+            internal static void Return(IntPtr node)
+            {
+                lock (s_Free)
+                    s_Free.Push(node);
+            }
+        }
+    }
+}

@@ -1,0 +1,273 @@
+// Whole-mesh measures: signed volume, surface area, bounds, and the edge topology after welding positions.
+using System;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Measures of a triangle mesh, used by tests, benchmarks and the editor to check the invariants of a cut
+    /// (closed pieces, conserved volume and area). Triangles are read from the whole index list in threes (a
+    /// trailing partial triangle is ignored); a triangle with an index outside [0, vertex count) is skipped by every
+    /// measure. Winding: outward normal = cross(b - a, c - a), as in <see cref="MeshBuffers"/>. Sums accumulate in
+    /// double precision. All methods are static, allocate only the scratch memory they are given and free it
+    /// before returning, and may run concurrently on different meshes.
+    /// </summary>
+    public static unsafe class MeshStats
+    {
+        const ulong k_EmptyKey = ulong.MaxValue;
+
+        // ---- volume ------------------------------------------------------------------------------------------
+
+        /// <summary>
+        /// The signed volume enclosed by the triangles, sum of dot(a, cross(b, c)) / 6 (mesh units cubed): positive
+        /// for a closed, outward-wound mesh, negative when it is inside out. For an open mesh it depends on where
+        /// the origin is.
+        /// </summary>
+        public static double SignedVolume(in MeshBuffers mesh)
+        {
+            if (!mesh.IsCreated || mesh.IndexCount < 3)
+                return 0.0;
+            return SignedVolume((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount,
+                (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), mesh.IndexCount);
+        }
+
+        /// <summary><see cref="SignedVolume(in MeshBuffers)"/> over raw buffers: <paramref name="indexCount"/>
+        /// indices into <paramref name="vertexCount"/> positions.</summary>
+        public static double SignedVolume(float3* positions, int vertexCount, int* indices, int indexCount)
+        {
+            double sum = 0.0;
+            int triangles = indexCount / 3;
+            for (int t = 0; t < triangles; t++)
+            {
+                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
+                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                    continue;
+                float3 a = positions[ia], b = positions[ib], c = positions[ic];
+                // dot(a, cross(b, c)), every product in double.
+                double cx = (double)b.y * c.z - (double)b.z * c.y;
+                double cy = (double)b.z * c.x - (double)b.x * c.z;
+                double cz = (double)b.x * c.y - (double)b.y * c.x;
+                sum += a.x * cx + a.y * cy + a.z * cz;
+            }
+            return sum / 6.0;
+        }
+
+        // ---- area --------------------------------------------------------------------------------------------
+
+        /// <summary>Total area of the triangles, sum of |cross(b - a, c - a)| / 2 (mesh units squared).</summary>
+        public static double SurfaceArea(in MeshBuffers mesh)
+        {
+            if (!mesh.IsCreated || mesh.IndexCount < 3)
+                return 0.0;
+            return SurfaceArea((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount,
+                (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), mesh.IndexCount);
+        }
+
+        /// <summary>Area of the triangles of one submesh; 0 when <paramref name="subMesh"/> is out of range.</summary>
+        public static double SurfaceArea(in MeshBuffers mesh, int subMesh)
+        {
+            if (!mesh.IsCreated || (uint)subMesh >= (uint)mesh.SubMeshCount)
+                return 0.0;
+            SubMeshRange range = mesh.SubMeshes[subMesh];
+            if (range.IndexStart < 0 || range.IndexCount < 3 || range.IndexStart + range.IndexCount > mesh.IndexCount)
+                return 0.0;
+            return SurfaceArea((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount,
+                (int*)mesh.Indices.GetUnsafeReadOnlyPtr() + range.IndexStart, range.IndexCount);
+        }
+
+        /// <summary><see cref="SurfaceArea(in MeshBuffers)"/> over raw buffers.</summary>
+        public static double SurfaceArea(float3* positions, int vertexCount, int* indices, int indexCount)
+        {
+            double sum = 0.0;
+            int triangles = indexCount / 3;
+            for (int t = 0; t < triangles; t++)
+            {
+                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
+                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                    continue;
+                float3 a = positions[ia], b = positions[ib], c = positions[ic];
+                double ux = (double)b.x - a.x, uy = (double)b.y - a.y, uz = (double)b.z - a.z;
+                double vx = (double)c.x - a.x, vy = (double)c.y - a.y, vz = (double)c.z - a.z;
+                double nx = uy * vz - uz * vy;
+                double ny = uz * vx - ux * vz;
+                double nz = ux * vy - uy * vx;
+                sum += Math.Sqrt(nx * nx + ny * ny + nz * nz);
+            }
+            return sum * 0.5;
+        }
+
+        // ---- bounds ------------------------------------------------------------------------------------------
+
+        /// <summary>Bounds of every position (referenced by a triangle or not); <see cref="Aabb.Empty"/> for no
+        /// vertices. NaN coordinates are ignored.</summary>
+        public static Aabb Bounds(in MeshBuffers mesh)
+        {
+            if (!mesh.IsCreated)
+                return Aabb.Empty;
+            return Bounds((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount);
+        }
+
+        /// <summary><see cref="Bounds(in MeshBuffers)"/> over a raw buffer of <paramref name="count"/> positions.</summary>
+        public static Aabb Bounds(float3* positions, int count)
+        {
+            Aabb box = Aabb.Empty;
+            for (int i = 0; i < count; i++)
+                box.Encapsulate(positions[i]);
+            return box;
+        }
+
+        // ---- edges -------------------------------------------------------------------------------------------
+
+        /// <summary>
+        /// Welds positions at <paramref name="weldTolerance"/> (mesh units; 0 = exact, see <see cref="PositionWelder"/>),
+        /// then counts each undirected edge's uses in either direction over the triangles that are neither invalid
+        /// nor degenerate (two corners welded together), and the connected components. Expected linear time.
+        /// Scratch memory comes from <paramref name="scratchAllocator"/> and is freed before returning.
+        /// </summary>
+        public static EdgeReport AnalyzeEdges(in MeshBuffers mesh, float weldTolerance,
+            AllocatorManager.AllocatorHandle scratchAllocator)
+        {
+            if (!mesh.IsCreated)
+                return new EdgeReport { WeldTolerance = weldTolerance };
+            return AnalyzeEdges((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount,
+                (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), mesh.IndexCount, weldTolerance, scratchAllocator);
+        }
+
+        /// <summary><see cref="AnalyzeEdges(in MeshBuffers, float, AllocatorManager.AllocatorHandle)"/> over raw
+        /// buffers: <paramref name="indexCount"/> indices into <paramref name="vertexCount"/> positions.</summary>
+        public static EdgeReport AnalyzeEdges(float3* positions, int vertexCount, int* indices, int indexCount,
+            float weldTolerance, AllocatorManager.AllocatorHandle scratchAllocator)
+        {
+            var report = new EdgeReport { WeldTolerance = weldTolerance, TriangleCount = indexCount / 3 };
+            if (vertexCount <= 0)
+            {
+                report.InvalidTriangles = report.TriangleCount;
+                return report;
+            }
+
+            var idList = new NativeList<int>(vertexCount, scratchAllocator);
+            idList.ResizeUninitialized(vertexCount);
+            int* ids = (int*)idList.GetUnsafePtr();
+            int welded = PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, scratchAllocator);
+            report.WeldedVertexCount = welded;
+
+            int triangles = report.TriangleCount;
+            int capacity = math.ceilpow2(math.max(16, triangles * 6));
+            int mask = capacity - 1;
+            var keyList = new NativeList<ulong>(capacity, scratchAllocator);
+            var countList = new NativeList<int2>(capacity, scratchAllocator); // x: uses low->high, y: high->low
+            var componentList = new NativeList<int>(welded, scratchAllocator);
+            keyList.ResizeUninitialized(capacity);
+            countList.ResizeUninitialized(capacity);
+            componentList.ResizeUninitialized(welded);
+            ulong* keys = (ulong*)keyList.GetUnsafePtr();
+            int2* counts = (int2*)countList.GetUnsafePtr();
+            int* parent = (int*)componentList.GetUnsafePtr();
+            UnsafeUtility.MemSet(keys, 0xFF, (long)capacity * sizeof(ulong));
+            // parent[w] = -1 marks a welded position no counted triangle uses.
+            UnsafeUtility.MemSet(parent, 0xFF, (long)welded * sizeof(int));
+
+            for (int t = 0; t < triangles; t++)
+            {
+                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
+                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                {
+                    report.InvalidTriangles++;
+                    continue;
+                }
+                int a = ids[ia], b = ids[ib], c = ids[ic];
+                if (a == b || b == c || c == a)
+                {
+                    report.DegenerateTriangles++;
+                    continue;
+                }
+                AddEdge(keys, counts, mask, a, b, ref report.EdgeCount);
+                AddEdge(keys, counts, mask, b, c, ref report.EdgeCount);
+                AddEdge(keys, counts, mask, c, a, ref report.EdgeCount);
+
+                if (parent[a] < 0) { parent[a] = a; report.UsedVertexCount++; }
+                if (parent[b] < 0) { parent[b] = b; report.UsedVertexCount++; }
+                if (parent[c] < 0) { parent[c] = c; report.UsedVertexCount++; }
+                Union(parent, a, b);
+                Union(parent, a, c);
+            }
+
+            for (int s = 0; s < capacity; s++)
+            {
+                if (keys[s] == k_EmptyKey)
+                    continue;
+                int2 n = counts[s];
+                int uses = n.x + n.y;
+                if (uses == 1)
+                    report.BoundaryEdges++;
+                else if (uses > 2)
+                    report.NonManifoldEdges++;
+                if (math.abs(n.x - n.y) > (uses & 1))
+                    report.MisorientedEdges++;
+            }
+
+            for (int w = 0; w < welded; w++)
+                if (parent[w] == w)
+                    report.Components++;
+
+            idList.Dispose();
+            keyList.Dispose();
+            countList.Dispose();
+            componentList.Dispose();
+            return report;
+        }
+
+        static void AddEdge(ulong* keys, int2* counts, int mask, int from, int to, ref int edgeCount)
+        {
+            bool forward = from < to;
+            uint lo = (uint)(forward ? from : to);
+            uint hi = (uint)(forward ? to : from);
+            ulong key = ((ulong)lo << 32) | hi;
+            ulong h = key * 0x9E3779B97F4A7C15UL;
+            int slot = (int)(h >> 32) & mask;
+            while (true)
+            {
+                ulong k = keys[slot];
+                if (k == key)
+                    break;
+                if (k == k_EmptyKey)
+                {
+                    keys[slot] = key;
+                    counts[slot] = new int2(0, 0);
+                    edgeCount++;
+                    break;
+                }
+                slot = (slot + 1) & mask;
+            }
+            if (forward)
+                counts[slot].x++;
+            else
+                counts[slot].y++;
+        }
+
+        static int Find(int* parent, int i)
+        {
+            while (parent[i] != i)
+            {
+                int grand = parent[parent[i]];
+                parent[i] = grand;
+                i = grand;
+            }
+            return i;
+        }
+
+        static void Union(int* parent, int a, int b)
+        {
+            int ra = Find(parent, a);
+            int rb = Find(parent, b);
+            if (ra == rb)
+                return;
+            if (ra < rb)
+                parent[rb] = ra;
+            else
+                parent[ra] = rb;
+        }
+    }
+}

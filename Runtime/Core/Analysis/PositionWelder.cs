@@ -1,0 +1,307 @@
+// Welds vertex positions that lie within a distance tolerance, in expected linear time (hash grid + union-find).
+using System;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Maps each vertex to a canonical position id, so topology can be read from positions rather than from vertex
+    /// indices (UV and normal seams split vertices that share a position).
+    /// <para>What it guarantees, for a tolerance <c>tol</c> (same units as the positions):</para>
+    /// <list type="bullet">
+    /// <item><c>tol &lt;= 0</c> (or NaN): exact weld. Two vertices share an id exactly when their positions compare
+    /// equal component by component (so -0 equals +0).</item>
+    /// <item><c>tol &gt; 0</c>: any two vertices whose Euclidean distance, evaluated in double precision, is at most
+    /// <c>tol</c> share an id, wherever they sit relative to the grid cells. The ids are the connected components
+    /// of the graph "closer than or at <c>tol</c>" (the transitive closure), so a chain of close points can weld
+    /// two points farther apart than <c>tol</c>; two vertices with different ids are always farther apart than
+    /// <c>tol</c>.</item>
+    /// <item>Vertices with a NaN or infinite coordinate never weld: each gets an id of its own.</item>
+    /// <item>Ids are dense, in [0, uniqueCount), and numbered in order of first appearance: vertex 0 gets id 0, and a
+    /// vertex whose cluster has no earlier member gets the next unused id. The result depends only on the positions
+    /// and their order, not on hashing or memory.</item>
+    /// </list>
+    /// <para>Cost: exact duplicates are found through a hash table, in expected O(1) each; the distinct positions then
+    /// go into a hash grid of cells just over <c>tol</c> wide, and each is compared with the points of its 27
+    /// neighbouring cells. Expected time is linear when a cell holds a bounded number of distinct positions (a
+    /// tolerance small against the edge lengths); a tolerance as large as the mesh makes it quadratic.
+    /// Memory: about 4 ints per vertex of scratch from the caller's allocator, all released before returning.</para>
+    /// Single-threaded; the methods touch only their arguments, so separate calls may run on separate threads.
+    /// </summary>
+    public static unsafe class PositionWelder
+    {
+        // The grid's cells are a little wider than the tolerance so that rounding in p / cell can never put two
+        // points within the tolerance two cells apart. Cell coordinates are clamped to +-k_MaxCell, which keeps
+        // them in int range; clamping is monotone, so close points still land in neighbouring cells.
+        const double k_CellScale = 1.001;
+        const double k_MaxCell = 1.0e9;
+
+        /// <summary>
+        /// Welds <paramref name="count"/> positions and writes each vertex's id to <paramref name="ids"/> (room for
+        /// <paramref name="count"/> ints; it may not alias <paramref name="positions"/>). Returns the number of
+        /// distinct ids. Scratch memory comes from <paramref name="scratchAllocator"/> and is freed before returning.
+        /// </summary>
+        public static int Weld(float3* positions, int count, float tolerance, int* ids,
+            AllocatorManager.AllocatorHandle scratchAllocator)
+        {
+            if (count < 0)
+                throw new ArgumentException("PositionWelder.Weld: count must not be negative");
+            if (count == 0)
+                return 0;
+            if (positions == null || ids == null)
+                throw new ArgumentException("PositionWelder.Weld: positions and ids must not be null");
+
+            // ids[] doubles as the union-find parent array. Every union makes the smaller index the root, so a
+            // vertex's parent is never after it; that lets the last pass turn parents into ids in place.
+            WeldExact(positions, count, ids, scratchAllocator);
+            if (tolerance > 0f)
+                WeldWithinTolerance(positions, count, tolerance, ids, scratchAllocator);
+            return NumberClusters(ids, count);
+        }
+
+        /// <summary>
+        /// Welds every position of <paramref name="positions"/>; <paramref name="ids"/> is resized to the same length
+        /// and receives each vertex's id. Returns the number of distinct ids.
+        /// </summary>
+        public static int Weld(NativeList<float3> positions, float tolerance, NativeList<int> ids,
+            AllocatorManager.AllocatorHandle scratchAllocator)
+        {
+            int count = positions.Length;
+            ids.ResizeUninitialized(count);
+            if (count == 0)
+                return 0;
+            return Weld((float3*)positions.GetUnsafeReadOnlyPtr(), count, tolerance, (int*)ids.GetUnsafePtr(),
+                scratchAllocator);
+        }
+
+        /// <summary>
+        /// Welds every position of <paramref name="positions"/> into a new array of ids (one per vertex) allocated
+        /// with <paramref name="allocator"/>, which the caller disposes; scratch memory uses the same allocator.
+        /// </summary>
+        public static NativeArray<int> Weld(NativeList<float3> positions, float tolerance, Allocator allocator,
+            out int uniqueCount)
+        {
+            int count = positions.Length;
+            var ids = new NativeArray<int>(count, allocator, NativeArrayOptions.UninitializedMemory);
+            uniqueCount = count == 0
+                ? 0
+                : Weld((float3*)positions.GetUnsafeReadOnlyPtr(), count, tolerance,
+                    (int*)NativeArrayUnsafeUtility.GetUnsafePtr(ids), allocator);
+            return ids;
+        }
+
+        static bool IsFinite(float3 p)
+        {
+            return math.abs(p.x) < float.PositiveInfinity && math.abs(p.y) < float.PositiveInfinity &&
+                   math.abs(p.z) < float.PositiveInfinity;
+        }
+
+        static uint HashExact(float3 p)
+        {
+            // +0 turns -0 into +0, so positions that compare equal hash alike.
+            uint x = math.asuint(p.x + 0f);
+            uint y = math.asuint(p.y + 0f);
+            uint z = math.asuint(p.z + 0f);
+            uint h = x * 0x8DA6B343u ^ y * 0xD8163841u ^ z * 0xCB1AB31Fu;
+            h ^= h >> 15;
+            h *= 0x2C1B3C6Du;
+            h ^= h >> 12;
+            return h;
+        }
+
+        static uint HashCell(int x, int y, int z)
+        {
+            uint h = (uint)x * 0x8DA6B343u ^ (uint)y * 0xD8163841u ^ (uint)z * 0xCB1AB31Fu;
+            h ^= h >> 15;
+            h *= 0x2C1B3C6Du;
+            h ^= h >> 12;
+            return h;
+        }
+
+        static int TableCapacity(int count)
+        {
+            // Load factor at most 1/2.
+            return math.ceilpow2(math.max(16, count * 2));
+        }
+
+        // Stage 1: parent[i] = the first vertex with exactly the same position (i itself when it is the first).
+        static void WeldExact(float3* positions, int count, int* parent, AllocatorManager.AllocatorHandle allocator)
+        {
+            int capacity = TableCapacity(count);
+            int mask = capacity - 1;
+            var table = new NativeList<int>(capacity, allocator);
+            table.ResizeUninitialized(capacity);
+            int* slots = (int*)table.GetUnsafePtr();
+            UnsafeUtility.MemSet(slots, 0xFF, (long)capacity * sizeof(int));
+
+            for (int i = 0; i < count; i++)
+            {
+                float3 p = positions[i];
+                parent[i] = i;
+                if (!IsFinite(p))
+                    continue;
+                int slot = (int)(HashExact(p) & (uint)mask);
+                while (true)
+                {
+                    int j = slots[slot];
+                    if (j < 0)
+                    {
+                        slots[slot] = i;
+                        break;
+                    }
+                    float3 q = positions[j];
+                    if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    {
+                        parent[i] = j;
+                        break;
+                    }
+                    slot = (slot + 1) & mask;
+                }
+            }
+            table.Dispose();
+        }
+
+        static int Find(int* parent, int i)
+        {
+            // Path halving; every step moves to a smaller index.
+            while (parent[i] != i)
+            {
+                int grand = parent[parent[i]];
+                parent[i] = grand;
+                i = grand;
+            }
+            return i;
+        }
+
+        static int CellCoordinate(float value, double inverseCell)
+        {
+            double v = value * inverseCell;
+            if (v > k_MaxCell) v = k_MaxCell;
+            if (v < -k_MaxCell) v = -k_MaxCell;
+            int t = (int)v; // truncates toward zero
+            return v < t ? t - 1 : t;
+        }
+
+        // Stage 2: unions between distinct finite positions at most `tolerance` apart.
+        static void WeldWithinTolerance(float3* positions, int count, float tolerance, int* parent,
+            AllocatorManager.AllocatorHandle allocator)
+        {
+            int unique = 0;
+            for (int i = 0; i < count; i++)
+                if (parent[i] == i && IsFinite(positions[i]))
+                    unique++;
+            if (unique < 2)
+                return;
+
+            double inverseCell = 1.0 / (tolerance * k_CellScale);
+            double toleranceSq = (double)tolerance * tolerance;
+
+            int capacity = TableCapacity(unique);
+            int mask = capacity - 1;
+            var cellKeys = new NativeList<int3>(capacity, allocator);
+            var cellHeads = new NativeList<int>(capacity, allocator);
+            var nextInCell = new NativeList<int>(count, allocator);
+            cellKeys.ResizeUninitialized(capacity);
+            cellHeads.ResizeUninitialized(capacity);
+            nextInCell.ResizeUninitialized(count);
+            int3* keys = (int3*)cellKeys.GetUnsafePtr();
+            int* heads = (int*)cellHeads.GetUnsafePtr();
+            int* next = (int*)nextInCell.GetUnsafePtr();
+            UnsafeUtility.MemSet(heads, 0xFF, (long)capacity * sizeof(int));
+
+            for (int i = 0; i < count; i++)
+            {
+                if (parent[i] != i)
+                    continue; // an exact duplicate: it follows its first occurrence
+                float3 p = positions[i];
+                if (!IsFinite(p))
+                    continue;
+                int cx = CellCoordinate(p.x, inverseCell);
+                int cy = CellCoordinate(p.y, inverseCell);
+                int cz = CellCoordinate(p.z, inverseCell);
+
+                int root = i; // i has not been united with anything yet
+                for (int dz = -1; dz <= 1; dz++)
+                for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++)
+                {
+                    int x = cx + dx, y = cy + dy, z = cz + dz;
+                    int slot = (int)(HashCell(x, y, z) & (uint)mask);
+                    int head = -1;
+                    while (heads[slot] >= 0)
+                    {
+                        int3 k = keys[slot];
+                        if (k.x == x && k.y == y && k.z == z)
+                        {
+                            head = heads[slot];
+                            break;
+                        }
+                        slot = (slot + 1) & mask;
+                    }
+                    for (int j = head; j >= 0; j = next[j])
+                    {
+                        int rj = Find(parent, j);
+                        if (rj == root)
+                            continue;
+                        float3 q = positions[j];
+                        double ex = (double)p.x - q.x;
+                        double ey = (double)p.y - q.y;
+                        double ez = (double)p.z - q.z;
+                        if (ex * ex + ey * ey + ez * ez > toleranceSq)
+                            continue;
+                        // Union by smallest index: the root of a cluster is its first vertex.
+                        if (rj < root)
+                        {
+                            parent[root] = rj;
+                            root = rj;
+                        }
+                        else
+                        {
+                            parent[rj] = root;
+                        }
+                    }
+                }
+
+                // Insert i into its own cell.
+                int own = (int)(HashCell(cx, cy, cz) & (uint)mask);
+                while (true)
+                {
+                    if (heads[own] < 0)
+                    {
+                        keys[own] = new int3(cx, cy, cz);
+                        next[i] = -1;
+                        heads[own] = i;
+                        break;
+                    }
+                    int3 k = keys[own];
+                    if (k.x == cx && k.y == cy && k.z == cz)
+                    {
+                        next[i] = heads[own];
+                        heads[own] = i;
+                        break;
+                    }
+                    own = (own + 1) & mask;
+                }
+            }
+
+            cellKeys.Dispose();
+            cellHeads.Dispose();
+            nextInCell.Dispose();
+        }
+
+        // Turns the parent forest into dense ids in order of first appearance, in place. Valid because
+        // parent[i] <= i, with equality exactly at the roots (each cluster's first vertex).
+        static int NumberClusters(int* idsOrParents, int count)
+        {
+            int next = 0;
+            for (int i = 0; i < count; i++)
+            {
+                int p = idsOrParents[i];
+                idsOrParents[i] = p == i ? next++ : idsOrParents[p];
+            }
+            return next;
+        }
+    }
+}

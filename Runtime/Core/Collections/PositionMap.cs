@@ -1,0 +1,122 @@
+// Hash set of exact float3 positions, each given a dense id in order of insertion.
+using System;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Gives every distinct position a dense id (0, 1, 2, ... in order of first insertion). Positions are
+    /// equal when their components compare equal (so -0 equals +0); NaN is not supported. Used to weld cut
+    /// points across UV seams, where two vertices share a position but not an index.
+    /// <see cref="Reset"/> keeps the memory, so a reused instance allocates nothing after warm-up.
+    /// </summary>
+    public unsafe struct PositionMap : IDisposable
+    {
+        NativeList<int> m_Buckets;
+        NativeList<float3> m_Points;
+        int m_Mask;
+
+        public PositionMap(int expectedCount, AllocatorManager.AllocatorHandle allocator)
+        {
+            m_Buckets = new NativeList<int>(16, allocator);
+            m_Points = new NativeList<float3>(math.max(1, expectedCount), allocator);
+            m_Mask = 0;
+            Reset(expectedCount);
+        }
+
+        public bool IsCreated => m_Buckets.IsCreated;
+        public int Count => m_Points.Length;
+
+        /// <summary>The position with id <paramref name="id"/>.</summary>
+        public float3 this[int id] => m_Points[id];
+
+        /// <summary>Empties the set, sized for <paramref name="expectedCount"/> positions without growing.</summary>
+        public void Reset(int expectedCount)
+        {
+            int capacity = math.ceilpow2(math.max(16, expectedCount * 2));
+            if (m_Buckets.Length != capacity)
+                m_Buckets.ResizeUninitialized(capacity);
+            UnsafeUtility.MemSet(m_Buckets.GetUnsafePtr(), 0xFF, (long)capacity * sizeof(int));
+            m_Points.Clear();
+            m_Mask = capacity - 1;
+        }
+
+        static int Slot(float3 p, int mask)
+        {
+            // Adding +0 turns -0 into +0, so equal positions hash alike.
+            uint3 u = math.asuint(p + 0f);
+            uint h = u.x * 0x8DA6B343u ^ u.y * 0xD8163841u ^ u.z * 0xCB1AB31Fu;
+            h ^= h >> 15;
+            h *= 0x2C1B3C6Du;
+            h ^= h >> 12;
+            return (int)(h & (uint)mask);
+        }
+
+        /// <summary>The id of <paramref name="p"/>, or -1 when it was never added.</summary>
+        public int Find(float3 p)
+        {
+            int* buckets = m_Buckets.GetUnsafePtr();
+            float3* points = m_Points.GetUnsafePtr();
+            int slot = Slot(p, m_Mask);
+            while (true)
+            {
+                int id = buckets[slot];
+                if (id < 0)
+                    return -1;
+                float3 q = points[id];
+                if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    return id;
+                slot = (slot + 1) & m_Mask;
+            }
+        }
+
+        /// <summary>The id of <paramref name="p"/>, adding it when new.</summary>
+        public int GetOrAdd(float3 p)
+        {
+            if ((m_Points.Length + 1) * 2 > m_Mask + 1)
+                Grow();
+            int* buckets = m_Buckets.GetUnsafePtr();
+            int slot = Slot(p, m_Mask);
+            while (true)
+            {
+                int id = buckets[slot];
+                if (id < 0)
+                {
+                    id = m_Points.Length;
+                    m_Points.Add(p);
+                    buckets[slot] = id;
+                    return id;
+                }
+                float3 q = m_Points.GetUnsafePtr()[id];
+                if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    return id;
+                slot = (slot + 1) & m_Mask;
+            }
+        }
+
+        void Grow()
+        {
+            int capacity = (m_Mask + 1) * 2;
+            m_Buckets.ResizeUninitialized(capacity);
+            int* buckets = m_Buckets.GetUnsafePtr();
+            UnsafeUtility.MemSet(buckets, 0xFF, (long)capacity * sizeof(int));
+            m_Mask = capacity - 1;
+            float3* points = m_Points.GetUnsafePtr();
+            for (int id = 0; id < m_Points.Length; id++)
+            {
+                int slot = Slot(points[id], m_Mask);
+                while (buckets[slot] >= 0)
+                    slot = (slot + 1) & m_Mask;
+                buckets[slot] = id;
+            }
+        }
+
+        public void Dispose()
+        {
+            if (m_Buckets.IsCreated) m_Buckets.Dispose();
+            if (m_Points.IsCreated) m_Points.Dispose();
+        }
+    }
+}

@@ -1,0 +1,71 @@
+// Working memory of the cap stage: loop extraction and polygon triangulation.
+using System;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>Buffers reused by <see cref="CapLoopBuilder"/> and <see cref="CapTriangulator"/>.</summary>
+    internal struct CapScratch : IDisposable
+    {
+        // Directed cap edges and their adjacency.
+        public NativeList<int> EdgeFrom;
+        public NativeList<int> EdgeTo;
+        public NativeList<int> OutStart;
+        public NativeList<int> OutEdges;
+        public NativeList<byte> EdgeUsed;
+        public NativeList<int> InDegree;
+        public NativeList<int> PathIndex;
+        public NativeList<int> Path;
+        // Closed loops: point ids, and (start, count) per loop.
+        public NativeList<int> LoopPoints;
+        public NativeList<int2> LoopRanges;
+        public NativeList<double> LoopArea;
+        public NativeList<int> LoopParent;
+        public NativeList<int> RegionHoles;
+        // Polygon ring used by ear clipping.
+        public NativeList<int> NodePoint;
+        public NativeList<int> NodePrev;
+        public NativeList<int> NodeNext;
+
+        public CapScratch(AllocatorManager.AllocatorHandle allocator)
+        {
+            EdgeFrom = new NativeList<int>(64, allocator);
+            EdgeTo = new NativeList<int>(64, allocator);
+            OutStart = new NativeList<int>(64, allocator);
+            OutEdges = new NativeList<int>(64, allocator);
+            EdgeUsed = new NativeList<byte>(64, allocator);
+            InDegree = new NativeList<int>(64, allocator);
+            PathIndex = new NativeList<int>(64, allocator);
+            Path = new NativeList<int>(64, allocator);
+            LoopPoints = new NativeList<int>(64, allocator);
+            LoopRanges = new NativeList<int2>(16, allocator);
+            LoopArea = new NativeList<double>(16, allocator);
+            LoopParent = new NativeList<int>(16, allocator);
+            RegionHoles = new NativeList<int>(16, allocator);
+            NodePoint = new NativeList<int>(64, allocator);
+            NodePrev = new NativeList<int>(64, allocator);
+            NodeNext = new NativeList<int>(64, allocator);
+        }
+
+        public void Dispose()
+        {
+            EdgeFrom.Dispose();
+            EdgeTo.Dispose();
+            OutStart.Dispose();
+            OutEdges.Dispose();
+            EdgeUsed.Dispose();
+            InDegree.Dispose();
+            PathIndex.Dispose();
+            Path.Dispose();
+            LoopPoints.Dispose();
+            LoopRanges.Dispose();
+            LoopArea.Dispose();
+            LoopParent.Dispose();
+            RegionHoles.Dispose();
+            NodePoint.Dispose();
+            NodePrev.Dispose();
+            NodeNext.Dispose();
+        }
+    }
+}

@@ -1,0 +1,30 @@
+// What a plane cut did, or why it refused the input.
+namespace RealtimeDestruction.Core
+{
+    /// <summary>Outcome of <see cref="PlaneCut.Cut"/>. Values from <see cref="EmptyMesh"/> on are errors: the
+    /// input was rejected before any work and both outputs are left empty.</summary>
+    public enum CutStatus
+    {
+        /// <summary>The plane crossed the mesh; both outputs hold triangles.</summary>
+        Cut = 0,
+        /// <summary>The plane missed (or only touched) the mesh: the whole mesh is on one side,
+        /// <see cref="CutResult.WholeSide"/> says which, and the other output is empty.</summary>
+        NotCut = 1,
+        /// <summary>No vertices or no triangles.</summary>
+        EmptyMesh = 2,
+        /// <summary>A position is NaN or infinite.</summary>
+        NonFinitePosition = 3,
+        /// <summary>The index count is not a multiple of three.</summary>
+        IndexCountNotMultipleOfThree = 4,
+        /// <summary>An index is negative or not less than the vertex count.</summary>
+        IndexOutOfRange = 5,
+        /// <summary>Submeshes do not tile the index list in order, or one is not whole triangles.</summary>
+        InvalidSubMeshes = 6,
+        /// <summary>The attribute stream's length is not vertex count times the layout's stride.</summary>
+        AttributeCountMismatch = 7,
+        /// <summary>The plane's normal is zero or not finite, or its distance is not finite.</summary>
+        InvalidPlane = 8,
+        /// <summary>An output buffer was not created, or an option is out of range.</summary>
+        InvalidArguments = 9,
+    }
+}

@@ -1,0 +1,59 @@
+// The plane-cut kernel: splits a mesh by a plane into two closed meshes with capped cross-sections.
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Cuts a mesh by a plane (the report's method, made exact).
+    /// <para>Contract.</para>
+    /// <list type="bullet">
+    /// <item>Space and sides: everything is in the mesh's local space. <paramref name="positive"/> receives what
+    /// lies where <see cref="CutPlane.SignedDistance"/> &gt; 0, <paramref name="negative"/> the rest.</item>
+    /// <item>Tolerance: a vertex within <see cref="CutOptions.RelativeTolerance"/> times the mesh size of the plane
+    /// counts as on it (it is not moved), so no cut makes slivers; such vertices may sit up to that far on
+    /// the wrong side. A triangle with all corners on the plane goes to the side its normal faces away from.</item>
+    /// <item>Split: a crossing triangle is split four ways (the report) or three ways
+    /// (<see cref="CutOptions.Split"/>). Each crossing edge gets one cut point, computed from the edge in a
+    /// canonical direction (its endpoints ordered by position), so both triangles on the edge, and the two
+    /// sides of a UV seam, get bit-identical positions: no cracks, no T-junctions.</item>
+    /// <item>Attributes: every input attribute is kept. New vertices interpolate linearly in the edge parameter;
+    /// normals and tangent directions are renormalised, tangent sign kept.</item>
+    /// <item>Cap: the cut edges are chained into loops (several per cut, holes included) and filled with the
+    /// report's centroid fan where that is valid, else by ear clipping with holes. Both outputs get the cap,
+    /// with opposite winding; normals along +normal on the negative output and -normal on the positive. Cap UVs
+    /// are a planar projection in object space (<see cref="CutOptions.CapMetresPerUv"/>, offset), the same
+    /// on both sides; cap colour is <see cref="CutOptions.CapColor"/>. Cap triangles go to
+    /// <see cref="CutOptions.InteriorSubMesh"/>. Chains that do not close (open input) are counted and left
+    /// open.</item>
+    /// <item>Winding: outward normal = cross(b - a, c - a), for input and output.</item>
+    /// <item>Memory: <paramref name="positive"/> and <paramref name="negative"/> are caller-owned, created
+    /// buffers; they are cleared and refilled (their layout becomes the input's). Nothing else is
+    /// allocated except growth of <paramref name="scratch"/>, which the caller owns and disposes.</item>
+    /// <item>Status: errors are detected before any work and leave both outputs empty; a plane that misses
+    /// returns <see cref="CutStatus.NotCut"/> with the whole mesh on one side.</item>
+    /// </list>
+    /// </summary>
+    public static unsafe class PlaneCut
+    {
+        /// <summary>Cuts <paramref name="input"/> by <paramref name="plane"/>; see the class contract.</summary>
+        public static CutResult Cut(in MeshBuffers input, CutPlane plane, in CutOptions options,
+            ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
+        {
+            var result = new CutResult();
+            result.Status = MeshValidation.Validate(input, options.InteriorSubMesh);
+            if (result.Status == CutStatus.Cut && !plane.IsValid)
+                result.Status = CutStatus.InvalidPlane;
+            if (result.Status == CutStatus.Cut &&
+                (!positive.IsCreated || !negative.IsCreated || !scratch.IsCreated ||
+                 !(options.RelativeTolerance >= 0f) || !(options.CapMetresPerUv > 0f)))
+                result.Status = CutStatus.InvalidArguments;
+            if (positive.IsCreated) positive.Clear(input.Layout);
+            if (negative.IsCreated) negative.Clear(input.Layout);
+            if (result.Status != CutStatus.Cut)
+                return result;
+
+            var cutter = new PlaneCutter(input, plane.Normalized(), options, positive, negative, scratch);
+            cutter.Run(ref result);
+            return result;
+        }
+    }
+}
