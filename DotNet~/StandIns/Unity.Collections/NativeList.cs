@@ -275,8 +275,9 @@ namespace Unity.Collections
             if (!IsCreated)
                 return inputDeps;
 
-            var jobHandle = new NativeListDisposeJob { ListData = m_ListData }.Schedule(inputDeps);
-            AtomicSafetyHandle.Release(m_Safety);
+            // Released now for the main thread; jobs scheduled before keep access until the dispose job ran.
+            AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
+            var jobHandle = new NativeListDisposeJob { ListData = m_ListData, Safety = m_Safety }.Schedule(inputDeps);
             m_ListData = null;
             return jobHandle;
         }
@@ -412,9 +413,11 @@ namespace Unity.Collections
     {
         [NativeDisableUnsafePtrRestriction]
         internal void* ListData;
+        internal AtomicSafetyHandle Safety;
 
         public void Execute()
         {
+            AtomicSafetyHandle.EndDeferredRelease(Safety);
             NativeListData<int>.Destroy((NativeListData<int>*)ListData);
         }
     }

@@ -95,8 +95,8 @@ namespace Unity.Collections
 
             if (CollectionHelper.ShouldDeallocate(m_AllocatorLabel))
             {
-                var jobHandle = new NativeReferenceDisposeJob { Data = m_Data, AllocatorLabel = m_AllocatorLabel.ToAllocator }.Schedule(inputDeps);
-                AtomicSafetyHandle.Release(m_Safety);
+                AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
+                var jobHandle = new NativeReferenceDisposeJob { Data = m_Data, AllocatorLabel = m_AllocatorLabel.ToAllocator, Safety = m_Safety }.Schedule(inputDeps);
                 m_Data = null;
                 m_AllocatorLabel = Allocator.Invalid;
                 return jobHandle;
@@ -122,9 +122,11 @@ namespace Unity.Collections
         [NativeDisableUnsafePtrRestriction]
         internal void* Data;
         internal Allocator AllocatorLabel;
+        internal AtomicSafetyHandle Safety;
 
         public void Execute()
         {
+            AtomicSafetyHandle.EndDeferredRelease(Safety);
             UnsafeUtility.Free(Data, AllocatorLabel);
         }
     }

@@ -59,6 +59,11 @@ namespace Unity.Mathematics
         public static int max(int x, int y) { return x > y ? x : y; }
         public static int clamp(int valueToClamp, int lowerBound, int upperBound) { return max(lowerBound, min(upperBound, valueToClamp)); }
         public static int abs(int x) { return max(-x, x); }
+        // double overloads: math.cs "min(double x, double y)", "max(double x, double y)", "abs(double x)", "clamp(double ...)".
+        public static double min(double x, double y) { return double.IsNaN(y) || x < y ? x : y; }
+        public static double max(double x, double y) { return double.IsNaN(y) || x > y ? x : y; }
+        public static double clamp(double valueToClamp, double lowerBound, double upperBound) { return max(lowerBound, min(upperBound, valueToClamp)); }
+        public static double abs(double x) { return System.BitConverter.Int64BitsToDouble(System.BitConverter.DoubleToInt64Bits(x) & 0x7FFFFFFFFFFFFFFF); }
         public static float min(float x, float y) { return float.IsNaN(y) || x < y ? x : y; }
         public static float2 min(float2 x, float2 y) { return new float2(min(x.x, y.x), min(x.y, y.y)); }
         public static float3 min(float3 x, float3 y) { return new float3(min(x.x, y.x), min(x.y, y.y), min(x.z, y.z)); }

@@ -92,6 +92,13 @@ namespace RealtimeDestruction.Core
             return *slot;
         }
 
+        /// <summary>Stores <paramref name="value"/> under <paramref name="key"/>, replacing any value there.</summary>
+        public void Set(ulong key, int value)
+        {
+            int* slot = FindOrInsert(key, value, out _);
+            *slot = value;
+        }
+
         /// <summary>Adds <paramref name="delta"/> to the value under <paramref name="key"/> (0 when new) and
         /// returns the sum.</summary>
         public int AddTo(ulong key, int delta)

@@ -27,6 +27,9 @@ namespace RealtimeDestruction.Core
         public NativeList<int> NodePoint;
         public NativeList<int> NodePrev;
         public NativeList<int> NodeNext;
+        // Edge flips after ear clipping.
+        public EdgeMap FlipEdges;
+        public NativeList<int> FlipStack;
 
         public CapScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -46,6 +49,8 @@ namespace RealtimeDestruction.Core
             NodePoint = new NativeList<int>(64, allocator);
             NodePrev = new NativeList<int>(64, allocator);
             NodeNext = new NativeList<int>(64, allocator);
+            FlipEdges = new EdgeMap(64, allocator);
+            FlipStack = new NativeList<int>(64, allocator);
         }
 
         public void Dispose()
@@ -66,6 +71,8 @@ namespace RealtimeDestruction.Core
             NodePoint.Dispose();
             NodePrev.Dispose();
             NodeNext.Dispose();
+            FlipEdges.Dispose();
+            FlipStack.Dispose();
         }
     }
 }

@@ -93,7 +93,10 @@ namespace RealtimeDestruction.Core
                     counts.Fans++;
                     continue;
                 }
-                if (!EarClip(ref cap, l, points2.GetUnsafePtr(), triangles, sign, areaEpsilon))
+                int firstTriangle = triangles.Length;
+                if (EarClip(ref cap, l, points2.GetUnsafePtr(), triangles, sign, areaEpsilon))
+                    CapEdgeFlipper.Improve(triangles, firstTriangle, points2.GetUnsafePtr(), sign, ref cap.FlipEdges, ref cap.FlipStack);
+                else
                     counts.Uncapped++;
             }
             return counts;
@@ -296,8 +299,11 @@ namespace RealtimeDestruction.Core
             }
             if (remaining == 3)
             {
+                // The last triangle closes the ring topologically, so it is kept whatever its shape
+                // (a self-intersecting section, from a self-intersecting mesh, may leave it folded); only an
+                // exactly flat one is dropped.
                 int a = prev[ear], c = next[ear];
-                if (Orient(P(p, point, a, sign), P(p, point, ear, sign), P(p, point, c, sign)) > areaEpsilon)
+                if (Orient(P(p, point, a, sign), P(p, point, ear, sign), P(p, point, c, sign)) != 0)
                     triangles.Add(new int3(point[a], point[ear], point[c]));
             }
             if (remaining > 3)
@@ -452,8 +458,17 @@ namespace RealtimeDestruction.Core
         {
             int ia = prev[ear], ic = next[ear];
             float2 a = P(p, point, ia, sign), b = P(p, point, ear, sign), c = P(p, point, ic, sign);
-            if (Orient(a, b, c) <= areaEpsilon)
+            double o = Orient(a, b, c);
+            if (o <= areaEpsilon)
                 return false;
+            // The strict pass also refuses slivers (height under 1e-6 of the longest side): a nearly flat
+            // corner is left for a later, better-shaped triangle instead of a near-zero-area one.
+            if (!relaxed)
+            {
+                double longest = math.max(math.lengthsq(b - a), math.max(math.lengthsq(c - b), math.lengthsq(a - c)));
+                if (o * o < 1e-12 * longest * longest)
+                    return false;
+            }
             int pa = point[ia], pb = point[ear], pc = point[ic];
             // Only reflex (or flat) corners can lie inside an ear of a simple ring.
             for (int n = next[ic]; n != ia; n = next[n])

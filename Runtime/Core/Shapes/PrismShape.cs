@@ -1,6 +1,7 @@
 // A procedural prism: any simple polygon in the xy plane extruded along z, capped (concave profiles allowed).
 using System;
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -23,12 +24,18 @@ namespace RealtimeDestruction.Core
             if (!(depth > 0f && depth < float.PositiveInfinity))
                 throw new ArgumentException("PrismShape: depth must be positive and finite");
 
+            double doubleArea = ProfileTriangulator.SignedDoubleArea(profile, count);
+            if (!(doubleArea != 0.0 && Math.Abs(doubleArea) < double.PositiveInfinity))
+                throw new ArgumentException("PrismShape: the profile has no area (or a non-finite point)");
+            if (!ProfileTriangulator.IsSimple(profile, count))
+                throw new ArgumentException("PrismShape: the profile is not a simple polygon (edges cross or touch)");
+
             var scratch = new NativeList<int>(6 * count, allocator);
             scratch.ResizeUninitialized(6 * count);
             var ordered = new NativeList<float2>(count, allocator);
             ordered.ResizeUninitialized(count);
             float2* p = (float2*)ordered.GetUnsafePtr();
-            bool reversed = ProfileTriangulator.SignedDoubleArea(profile, count) < 0.0;
+            bool reversed = doubleArea < 0.0;
             for (int i = 0; i < count; i++)
                 p[i] = profile[reversed ? count - 1 - i : i];
 
@@ -67,7 +74,7 @@ namespace RealtimeDestruction.Core
         /// <summary>A prism of the points of <paramref name="profile"/>; see <see cref="Create(float2*, int, float, AllocatorManager.AllocatorHandle)"/>.</summary>
         public static MeshBuffers Create(NativeArray<float2> profile, float depth, AllocatorManager.AllocatorHandle allocator)
         {
-            return Create((float2*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(profile),
+            return Create((float2*)NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(profile),
                 profile.Length, depth, allocator);
         }
 

@@ -93,11 +93,35 @@ namespace RealtimeDestruction.Tests.Core.Geometry
             if (options.InteriorSubMesh < 0)
             {
                 double bounds = math.lengthsq(MeshStats.Bounds(input).Max - MeshStats.Bounds(input).Min);
-                Assert.That(capNegative, Is.EqualTo(reference.CapArea).Within(1e-4 * System.Math.Abs(reference.CapArea) + 1e-6 * bounds),
+                // Signed (along the normal), so a self-intersecting input's folded section is measured the
+                // way Green's theorem measures the reference; for a simple section it is the plain area.
+                double capSigned = SignedArea(o.Negative, interior, unit.Normal);
+                Assert.That(capSigned, Is.EqualTo(reference.CapArea).Within(1e-4 * System.Math.Abs(reference.CapArea) + 1e-6 * bounds),
                     context + ": cap area equals the cross-section");
                 Assert.That(MeshStats.SignedVolume(o.Negative), Is.EqualTo(reference.NegativeVolume).Within(1e-4 * System.Math.Abs(volume)),
                     context + ": negative volume vs reference");
             }
+        }
+
+        /// <summary>Area of a submesh projected on <paramref name="normal"/>: sum of cross(b - a, c - a) . n / 2.</summary>
+        public static double SignedArea(in MeshBuffers mesh, int subMesh, float3 normal)
+        {
+            double sum = 0;
+            var range = mesh.SubMeshes[subMesh];
+            for (int i = range.IndexStart; i < range.IndexStart + range.IndexCount; i += 3)
+            {
+                float3 a = mesh.Positions[mesh.Indices[i]], b = mesh.Positions[mesh.Indices[i + 1]], c = mesh.Positions[mesh.Indices[i + 2]];
+                double3 ab = new double3(b.x - (double)a.x, b.y - (double)a.y, b.z - (double)a.z);
+                double3 ac = new double3(c.x - (double)a.x, c.y - (double)a.y, c.z - (double)a.z);
+                sum += ((ab.y * ac.z - ab.z * ac.y) * normal.x + (ab.z * ac.x - ab.x * ac.z) * normal.y + (ab.x * ac.y - ab.y * ac.x) * normal.z) * 0.5;
+            }
+            return sum;
+        }
+
+        struct double3
+        {
+            public double x, y, z;
+            public double3(double x, double y, double z) { this.x = x; this.y = y; this.z = z; }
         }
 
         static void CheckPiece(in MeshBuffers piece, CutPlane unit, int side, float tolerance, int expectedSubMeshes, string context)

@@ -65,12 +65,16 @@ namespace Unity.Collections
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         static void CheckAllocateArguments(int length, Allocator allocator)
         {
-            if (allocator <= Allocator.None)
-                throw new ArgumentException("Allocator must be Temp, TempJob or Persistent", nameof(allocator));
-
-            if (allocator >= Allocator.FirstUserIndex)
+            // Same exceptions and messages as Unity: only the built-in Temp/TempJob/Persistent (and AudioKernel)
+            // allocators can back a NativeArray created with this constructor.
+            switch (allocator)
+            {
+                case Allocator.Invalid:
+                case Allocator.None:
+                    throw new ArgumentException("Allocator must be Temp, TempJob or Persistent", nameof(allocator));
+            }
+            if ((int)allocator >= (int)Allocator.FirstUserIndex)
                 throw new ArgumentException("Use CollectionHelper.CreateNativeArray for custom allocator", nameof(allocator));
-
             if (length < 0)
                 throw new ArgumentOutOfRangeException(nameof(length), "Length must be >= 0");
         }
@@ -196,11 +200,12 @@ namespace Unity.Collections
 
             if (m_AllocatorLabel > Allocator.None)
             {
-                // As in Unity: the safety handle is released now (any further access throws), the memory is
-                // freed by a job that runs after inputDeps.
-                var jobHandle = new NativeArrayDisposeJob { Buffer = m_Buffer, AllocatorLabel = m_AllocatorLabel }.Schedule(inputDeps);
-                if (!AtomicSafetyHandle.IsDefaultValue(m_Safety))
-                    AtomicSafetyHandle.Release(m_Safety);
+                // As in Unity: the safety handle is released now (any further access from outside a job throws;
+                // jobs scheduled before keep access), the memory is freed by a job that runs after inputDeps.
+                bool hasSafety = !AtomicSafetyHandle.IsDefaultValue(m_Safety);
+                if (hasSafety)
+                    AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
+                var jobHandle = new NativeArrayDisposeJob { Buffer = m_Buffer, AllocatorLabel = m_AllocatorLabel, Safety = m_Safety, HasSafety = hasSafety }.Schedule(inputDeps);
 
                 m_Buffer = null;
                 m_AllocatorLabel = Allocator.Invalid;
@@ -229,13 +234,16 @@ namespace Unity.Collections
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         void FailOutOfRangeError(int index)
         {
-            if (index < Length && (m_MinIndex != 0 || m_MaxIndex != Length - 1))
+            bool restricted = m_MinIndex != 0 || m_MaxIndex != Length - 1;
+            if (restricted && index < Length)
+            {
+                // Unity's wording for an access outside the batch range of a parallel-for job.
                 throw new IndexOutOfRangeException(
                     $"Index {index} is out of restricted IJobParallelFor range [{m_MinIndex}...{m_MaxIndex}] in ReadWriteBuffer.\n" +
                     "ReadWriteBuffers are restricted to only read & write the element at the job index. " +
                     "You can use double buffering strategies to avoid race conditions due to " +
                     "reading & writing in parallel to the same elements from a job.");
-
+            }
             throw new IndexOutOfRangeException($"Index {index} is out of range of '{Length}' Length.");
         }
 
@@ -373,29 +381,33 @@ namespace Unity.Collections
                 throw new ArgumentException("source and destination length must be the same");
         }
 
-        // Unlike most checks this one is not conditional here: without it a bad Copy would corrupt the heap.
+        // Not conditional (unlike Unity's): without it a bad Copy would silently corrupt the unmanaged heap.
+        // The exception types and messages are Unity's.
         static void CheckCopyArguments(int srcLength, int srcIndex, int dstLength, int dstIndex, int length)
         {
             if (length < 0)
                 throw new ArgumentOutOfRangeException(nameof(length), "length must be equal or greater than zero.");
-
-            if (srcIndex < 0 || srcIndex > srcLength || (srcIndex == srcLength && srcLength > 0))
+            if (!IsValidCopyStart(srcIndex, srcLength))
                 throw new ArgumentOutOfRangeException(nameof(srcIndex), "srcIndex is outside the range of valid indexes for the source NativeArray.");
-
-            if (dstIndex < 0 || dstIndex > dstLength || (dstIndex == dstLength && dstLength > 0))
+            if (!IsValidCopyStart(dstIndex, dstLength))
                 throw new ArgumentOutOfRangeException(nameof(dstIndex), "dstIndex is outside the range of valid indexes for the destination NativeArray.");
 
-            if (srcIndex + length > srcLength)
-                throw new ArgumentException("length is greater than the number of elements from srcIndex to the end of the source NativeArray.", nameof(length));
-
-            if (srcIndex + length < 0)
+            long srcEnd = (long)srcIndex + length;
+            long dstEnd = (long)dstIndex + length;
+            if (srcEnd > int.MaxValue)
                 throw new ArgumentException("srcIndex + length causes an integer overflow");
-
-            if (dstIndex + length > dstLength)
-                throw new ArgumentException("length is greater than the number of elements from dstIndex to the end of the destination NativeArray.", nameof(length));
-
-            if (dstIndex + length < 0)
+            if (srcEnd > srcLength)
+                throw new ArgumentException("length is greater than the number of elements from srcIndex to the end of the source NativeArray.", nameof(length));
+            if (dstEnd > int.MaxValue)
                 throw new ArgumentException("dstIndex + length causes an integer overflow");
+            if (dstEnd > dstLength)
+                throw new ArgumentException("length is greater than the number of elements from dstIndex to the end of the destination NativeArray.", nameof(length));
+        }
+
+        // A copy may start anywhere inside the array, or at 0 of an empty one.
+        static bool IsValidCopyStart(int index, int arrayLength)
+        {
+            return index >= 0 && (index < arrayLength || (index == 0 && arrayLength == 0));
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
@@ -413,23 +425,19 @@ namespace Unity.Collections
 
         public NativeArray<U> Reinterpret<U>(int expectedTypeSize) where U : struct
         {
-            long tSize = UnsafeUtility.SizeOf<T>();
-            long uSize = UnsafeUtility.SizeOf<U>();
-
-            var byteLen = ((long)Length) * tSize;
-            var uLen = byteLen / uSize;
-
-            CheckReinterpretSize<U>(tSize, uSize, expectedTypeSize, byteLen, uLen);
-            return InternalReinterpret<U>((int)uLen);
+            int elementSize = UnsafeUtility.SizeOf<T>();
+            int targetSize = UnsafeUtility.SizeOf<U>();
+            long bytes = (long)Length * elementSize;
+            CheckReinterpretSize<U>(elementSize, expectedTypeSize, bytes % targetSize == 0);
+            return InternalReinterpret<U>((int)(bytes / targetSize));
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        void CheckReinterpretSize<U>(long tSize, long uSize, int expectedTypeSize, long byteLen, long uLen)
+        void CheckReinterpretSize<U>(int elementSize, int expectedTypeSize, bool bytesDivide)
         {
-            if (tSize != expectedTypeSize)
-                throw new InvalidOperationException($"Type {typeof(T)} was expected to be {expectedTypeSize} but is {tSize} bytes");
-
-            if (uLen * uSize != byteLen)
+            if (elementSize != expectedTypeSize)
+                throw new InvalidOperationException($"Type {typeof(T)} was expected to be {expectedTypeSize} but is {elementSize} bytes");
+            if (!bytesDivide)
                 throw new InvalidOperationException($"Types {typeof(T)} (array length {Length}) and {typeof(U)} cannot be aliased due to size constraints. The size of the types and lengths involved must line up.");
         }
 
@@ -445,12 +453,12 @@ namespace Unity.Collections
         {
             if (start < 0)
                 throw new ArgumentOutOfRangeException(nameof(start), "start must be >= 0");
-
-            if (start + length > Length)
-                throw new ArgumentOutOfRangeException(nameof(length), $"sub array range {start}-{start + length - 1} is outside the range of the native array 0-{Length - 1}");
-
-            if (start + length < 0)
-                throw new ArgumentException($"sub array range {start}-{start + length - 1} caused an integer overflow and is outside the range of the native array 0-{Length - 1}");
+            long end = (long)start + length;
+            string range = $"sub array range {start}-{start + length - 1}";
+            if (end > int.MaxValue || end < 0)
+                throw new ArgumentException($"{range} caused an integer overflow and is outside the range of the native array 0-{Length - 1}");
+            if (end > Length)
+                throw new ArgumentOutOfRangeException(nameof(length), $"{range} is outside the range of the native array 0-{Length - 1}");
         }
 
         public NativeArray<T> GetSubArray(int start, int length)
@@ -574,9 +582,13 @@ namespace Unity.Collections
         [NativeDisableUnsafePtrRestriction]
         internal void* Buffer;
         internal Allocator AllocatorLabel;
+        internal AtomicSafetyHandle Safety;
+        internal bool HasSafety;
 
         public void Execute()
         {
+            if (HasSafety)
+                AtomicSafetyHandle.EndDeferredRelease(Safety);
             UnsafeUtility.Free(Buffer, AllocatorLabel);
         }
     }

@@ -29,10 +29,9 @@ namespace Unity.Jobs.LowLevel.Unsafe
             get { return JobScheduler.ActiveWorkerCount; }
             set
             {
-                if ((value < 0) || (value > JobsUtility.JobWorkerMaximumCount))
-                {
-                    throw new ArgumentOutOfRangeException("JobWorkerCount", $"Invalid JobWorkerCount {value} must be in the range 0 -> {JobsUtility.JobWorkerMaximumCount}");
-                }
+                int maximum = JobWorkerMaximumCount;
+                if (value < 0 || value > maximum)
+                    throw new ArgumentOutOfRangeException("JobWorkerCount", $"Invalid JobWorkerCount {value} must be in the range 0 -> {maximum}");
                 JobScheduler.SetActiveWorkerCount(value);
             }
         }

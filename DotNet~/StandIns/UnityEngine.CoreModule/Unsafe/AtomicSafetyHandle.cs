@@ -2,8 +2,14 @@
 // (the subset the stand-in containers need to share one safety record between struct copies).
 // As in Unity, a handle is {versionNode pointer, version}: the node lives in unmanaged memory shared by every copy
 // of a container, and Release bumps the node's version so that all older copies fail their checks.
-// Deviation: only the "deallocated / invalidated" part of the safety system is modelled; the job debugger's
-// reader/writer tracking (scheduling a job that writes a container while another job reads it) is not.
+// Public surface: Create, Release, IsDefaultValue, CheckReadAndThrow, CheckWriteAndThrow, CheckExistsAndThrow
+// (enough to give a ConvertExistingDataToNativeArray view its own handle). The other real members the container
+// stand-ins need (secondary version, static safety ids, ...) are internal: Unity.Collections reaches them through
+// InternalsVisibleTo, and the package itself does not call them.
+// Deviations: only the "deallocated / invalidated" part of the safety system is modelled; the job debugger's
+// reader/writer tracking (scheduling a job that writes a container while another job reads it) is not. A
+// Dispose(JobHandle) release is deferred for job threads (see BeginDeferredRelease) so that the jobs it waits for
+// keep working, as they do in Unity.
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -62,7 +68,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         }
 
         /// <summary>Switches a copy of a handle to the secondary version (views such as NativeList.AsArray()).</summary>
-        public static void UseSecondaryVersion(ref AtomicSafetyHandle handle)
+        internal static void UseSecondaryVersion(ref AtomicSafetyHandle handle)
         {
             CheckNotDefault(handle);
             unsafe
@@ -74,7 +80,7 @@ namespace Unity.Collections.LowLevel.Unsafe
 
         /// <summary>Checks write access, then invalidates all secondary-version views (e.g. after a list resize).</summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        public static void CheckWriteAndBumpSecondaryVersion(AtomicSafetyHandle handle)
+        internal static void CheckWriteAndBumpSecondaryVersion(AtomicSafetyHandle handle)
         {
             CheckWriteAndThrow(handle);
             unsafe
@@ -109,7 +115,7 @@ namespace Unity.Collections.LowLevel.Unsafe
 
         /// <summary>Throws when the handle can not be deallocated (already released).</summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        public static void CheckDeallocateAndThrow(AtomicSafetyHandle handle)
+        internal static void CheckDeallocateAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
@@ -117,20 +123,20 @@ namespace Unity.Collections.LowLevel.Unsafe
 
         /// <summary>Throws when the secondary data pointer (NativeList.AsArray) may not be taken.</summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        public static void CheckGetSecondaryDataPointerAndThrow(AtomicSafetyHandle handle)
+        internal static void CheckGetSecondaryDataPointerAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
         }
 
         /// <summary>True while the handle (and, for a secondary view, its secondary version) is still current.</summary>
-        public static bool IsHandleValid(in AtomicSafetyHandle handle)
+        internal static bool IsHandleValid(in AtomicSafetyHandle handle)
         {
             return IsValid(handle);
         }
 
         /// <summary>Allocates an id under which the owner type's name is reported in safety errors.</summary>
-        public static int NewStaticSafetyId<T>()
+        internal static int NewStaticSafetyId<T>()
         {
             lock (s_TypeNames)
             {
@@ -141,7 +147,7 @@ namespace Unity.Collections.LowLevel.Unsafe
 
         /// <summary>Associates a static safety id (see <see cref="NewStaticSafetyId{T}"/>) with a handle.</summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        public static void SetStaticSafetyId(ref AtomicSafetyHandle handle, int staticSafetyId)
+        internal static void SetStaticSafetyId(ref AtomicSafetyHandle handle, int staticSafetyId)
         {
             handle.staticSafetyId = staticSafetyId;
         }
@@ -153,8 +159,43 @@ namespace Unity.Collections.LowLevel.Unsafe
             if (handle.versionNode == IntPtr.Zero)
                 return false;
             var node = (int*)handle.versionNode;
-            int current = (handle.version & SecondaryFlag) != 0 ? Volatile.Read(ref node[1]) : Volatile.Read(ref node[0]);
-            return (current & VersionMask) == (handle.version & VersionMask);
+            bool secondary = (handle.version & SecondaryFlag) != 0;
+            int current = secondary ? Volatile.Read(ref node[1]) : Volatile.Read(ref node[0]);
+            int expected = handle.version & VersionMask;
+            if ((current & VersionMask) == expected)
+                return true;
+            // Dispose(JobHandle) released the handle for the main thread; jobs keep access until the dispose job ran.
+            if (Unity.Jobs.LowLevel.Unsafe.JobsUtility.IsExecutingJob)
+            {
+                int grace = secondary ? Volatile.Read(ref node[3]) : Volatile.Read(ref node[2]);
+                return grace != 0 && (grace & VersionMask) == expected;
+            }
+            return false;
+        }
+
+        /// <summary>
+        /// Stand-in for Release as done by Dispose(JobHandle): every access outside jobs fails from now on, while
+        /// jobs (which in Unity own their own view of the handle) keep access until <see cref="EndDeferredRelease"/>.
+        /// </summary>
+        internal static unsafe void BeginDeferredRelease(AtomicSafetyHandle handle)
+        {
+            CheckNotDefault(handle);
+            if (!IsValid(handle))
+                ThrowDeallocated(handle);
+            var node = (int*)handle.versionNode;
+            Volatile.Write(ref node[2], (Volatile.Read(ref node[0]) & VersionMask) | 1);
+            Volatile.Write(ref node[3], (Volatile.Read(ref node[1]) & VersionMask) | 1);
+            Interlocked.Add(ref node[0], VersionIncrement);
+            Interlocked.Add(ref node[1], VersionIncrement);
+        }
+
+        /// <summary>Ends the grace period of <see cref="BeginDeferredRelease"/> and recycles the node.</summary>
+        internal static unsafe void EndDeferredRelease(AtomicSafetyHandle handle)
+        {
+            var node = (int*)handle.versionNode;
+            Volatile.Write(ref node[2], 0);
+            Volatile.Write(ref node[3], 0);
+            SafetyNodePool.Return(handle.versionNode);
         }
 
         static string ObjectName(in AtomicSafetyHandle handle)
@@ -187,7 +228,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         }
 
         /// <summary>
-        /// Version nodes (two ints: primary and secondary version) in unmanaged memory. Nodes are recycled but never
+        /// Version nodes (four ints: primary and secondary version, and their job grace versions) in unmanaged memory. Nodes are recycled but never
         /// freed, and their versions only ever grow, so a stale handle stays invalid after its node is reused.
         /// </summary>
         static class SafetyNodePool
@@ -201,11 +242,14 @@ namespace Unity.Collections.LowLevel.Unsafe
                     if (s_Free.Count > 0)
                         return s_Free.Pop();
                 }
-                var node = Marshal.AllocHGlobal(2 * sizeof(int));
+                // [0] primary version, [1] secondary version, [2]/[3] versions still granted to jobs (0: none).
+                var node = Marshal.AllocHGlobal(4 * sizeof(int));
                 unsafe
                 {
                     ((int*)node)[0] = VersionIncrement;
                     ((int*)node)[1] = VersionIncrement;
+                    ((int*)node)[2] = 0;
+                    ((int*)node)[3] = 0;
                 }
                 return node;
             }

@@ -8,7 +8,7 @@ using Microsoft.CodeAnalysis.CSharp.Syntax;
 namespace RealtimeDestruction.Tests.DotNet.Conventions
 {
     /// <summary>
-    /// Every source is parsed at LanguageVersion.CSharp9, once with the .NET build's symbols and once with the symbols
+    /// Every source is parsed and bound at LanguageVersion.CSharp9, once with the .NET build's symbols and once with the symbols
     /// Unity may define, so code in #if blocks is reached too. Reported:
     /// <list type="bullet">
     /// <item>any parse error, in particular CS8773 "Feature is not available in C# 9.0", which Roslyn reports for
@@ -24,19 +24,29 @@ namespace RealtimeDestruction.Tests.DotNet.Conventions
     {
         static readonly string[] s_UnsupportedAttributes = { "ModuleInitializer", "SkipLocalsInit" };
 
+        /// <summary>Diagnostics that mean "this needs a newer C# than 9" (Roslyn reports them while binding).</summary>
+        public static readonly string[] LanguageVersionErrors = { "CS8773", "CS8652" };
+
         public static List<string> Check(IEnumerable<SourceFile> files)
         {
             var violations = new List<string>();
-            foreach (SourceFile file in files)
+            List<SourceFile> list = files.ToList();
+            foreach (string[] symbols in new[] { RoslynSupport.BuildSymbols, RoslynSupport.UnitySymbols })
             {
-                foreach (string[] symbols in new[] { RoslynSupport.BuildSymbols, RoslynSupport.UnitySymbols })
+                List<SyntaxTree> trees = list.Select(f => RoslynSupport.Parse(f, symbols)).ToList();
+                foreach (SyntaxTree tree in trees)
                 {
-                    SyntaxTree tree = RoslynSupport.Parse(file, symbols);
                     foreach (Diagnostic d in tree.GetDiagnostics().Where(d => d.Severity == DiagnosticSeverity.Error))
                     {
                         Add(violations, RoslynSupport.Describe(d));
                     }
                     ScanConstructs(tree.GetRoot(), violations);
+                }
+                // Most feature checks run in the binder, so bind (without references: only these errors are wanted).
+                CSharpCompilation compilation = CSharpCompilation.Create("LanguageLevel", trees, null, RoslynSupport.LibraryOptions());
+                foreach (Diagnostic d in compilation.GetDiagnostics().Where(d => LanguageVersionErrors.Contains(d.Id)))
+                {
+                    Add(violations, RoslynSupport.Describe(d));
                 }
             }
             return violations;

@@ -2,6 +2,8 @@ using System;
 using NUnit.Framework;
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
+using RealtimeDestruction.Tests.Support;
+using Unity.Jobs;
 using UnityStandIns;
 
 namespace RealtimeDestruction.Tests.StandIns.Collections
@@ -92,6 +94,49 @@ namespace RealtimeDestruction.Tests.StandIns.Collections
             {
                 reference.Dispose();
             }
+        }
+
+        struct FailingJob : IJob
+        {
+            public void Execute()
+            {
+                throw new InvalidOperationException("leak check sees this");
+            }
+        }
+
+        [Test]
+        public void LeakCheckHelperReportsLeaksWithStackTracesAndPassesWhenClean()
+        {
+            var scope = LeakCheck.Begin();
+            var leaked = new NativeList<float>(Allocator.Persistent);
+            string message = LeakCheck.Collect(scope);
+            leaked.Dispose();
+            Assert.That(message, Does.Contain("were not disposed"));
+            Assert.That(message, Does.Contain(nameof(LeakCheckHelperReportsLeaksWithStackTracesAndPassesWhenClean)));
+
+            var clean = LeakCheck.Begin();
+            var disposed = new NativeList<float>(Allocator.Persistent);
+            disposed.Dispose();
+            Assert.That(LeakCheck.Collect(clean), Is.Null);
+        }
+
+        [Test]
+        public void LeakCheckHelperReportsUnobservedJobExceptions()
+        {
+            var scope = LeakCheck.Begin();
+            new FailingJob().Schedule();
+            string message = LeakCheck.Collect(scope);
+            Assert.That(message, Does.Contain("never observed"));
+            Assert.That(message, Does.Contain("leak check sees this"));
+        }
+
+        [Test]
+        public void LeakCheckHelperWaitsForDisposeJobs()
+        {
+            var scope = LeakCheck.Begin();
+            var list = new NativeList<int>(Allocator.TempJob);
+            list.Dispose(default(JobHandle)); // freed by a job: Collect lets it finish before checking
+            Assert.That(LeakCheck.Collect(scope), Is.Null);
         }
     }
 }

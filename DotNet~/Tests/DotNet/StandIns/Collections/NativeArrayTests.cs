@@ -90,10 +90,12 @@ namespace RealtimeDestruction.Tests.StandIns.Collections
             Assert.Throws<ArgumentOutOfRangeException>(() => new NativeArray<int>(-1, Allocator.Temp));
         }
 
+#pragma warning disable CS0649 // only the layout matters
         struct WithManagedField
         {
             public string Name;
         }
+#pragma warning restore CS0649
 
         [Test]
         public void ManagedElementTypesAreRejected()

@@ -8,11 +8,13 @@ namespace RealtimeDestruction.Tests.StandIns.Collections
 {
     public unsafe class UnsafeUtilityTests : LeakCheckedFixture
     {
+#pragma warning disable CS0649 // only the layout matters
         struct Mixed
         {
             public byte A;
             public double B;
         }
+#pragma warning restore CS0649
 
         [Test]
         public void SizeAndAlignment()
