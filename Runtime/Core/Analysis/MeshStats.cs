@@ -16,8 +16,6 @@ namespace RealtimeDestruction.Core
     /// </summary>
     public static unsafe class MeshStats
     {
-        const ulong k_EmptyKey = ulong.MaxValue;
-
         // ---- volume ------------------------------------------------------------------------------------------
 
         /// <summary>
@@ -153,22 +151,30 @@ namespace RealtimeDestruction.Core
             int welded = PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, scratchAllocator);
             report.WeldedVertexCount = welded;
 
+            // Edges are bucketed by their smaller welded id (a counting sort, linear), then each bucket is scanned
+            // with per-id scratch: no hash table, and memory proportional to the mesh.
             int triangles = report.TriangleCount;
-            int capacity = math.ceilpow2(math.max(16, triangles * 6));
-            int mask = capacity - 1;
-            var keyList = new NativeList<ulong>(capacity, scratchAllocator);
-            var countList = new NativeList<int2>(capacity, scratchAllocator); // x: uses low->high, y: high->low
+            var startList = new NativeList<int>(welded + 1, scratchAllocator);
+            var entryList = new NativeList<int>(math.max(1, 3 * triangles), scratchAllocator);
+            var stampList = new NativeList<int>(welded, scratchAllocator);
+            var useList = new NativeList<int2>(welded, scratchAllocator); // x: uses low->high, y: high->low
             var componentList = new NativeList<int>(welded, scratchAllocator);
-            keyList.ResizeUninitialized(capacity);
-            countList.ResizeUninitialized(capacity);
+            startList.ResizeUninitialized(welded + 1);
+            entryList.ResizeUninitialized(math.max(1, 3 * triangles));
+            stampList.ResizeUninitialized(welded);
+            useList.ResizeUninitialized(welded);
             componentList.ResizeUninitialized(welded);
-            ulong* keys = (ulong*)keyList.GetUnsafePtr();
-            int2* counts = (int2*)countList.GetUnsafePtr();
+            int* start = (int*)startList.GetUnsafePtr();
+            int* entries = (int*)entryList.GetUnsafePtr();
+            int* stamp = (int*)stampList.GetUnsafePtr();
+            int2* uses = (int2*)useList.GetUnsafePtr();
             int* parent = (int*)componentList.GetUnsafePtr();
-            UnsafeUtility.MemSet(keys, 0xFF, (long)capacity * sizeof(ulong));
+            UnsafeUtility.MemClear(start, (long)(welded + 1) * sizeof(int));
+            UnsafeUtility.MemSet(stamp, 0xFF, (long)welded * sizeof(int));
             // parent[w] = -1 marks a welded position no counted triangle uses.
             UnsafeUtility.MemSet(parent, 0xFF, (long)welded * sizeof(int));
 
+            // Pass 1: classify triangles, count edges per bucket, join components.
             for (int t = 0; t < triangles; t++)
             {
                 int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
@@ -183,9 +189,9 @@ namespace RealtimeDestruction.Core
                     report.DegenerateTriangles++;
                     continue;
                 }
-                AddEdge(keys, counts, mask, a, b, ref report.EdgeCount);
-                AddEdge(keys, counts, mask, b, c, ref report.EdgeCount);
-                AddEdge(keys, counts, mask, c, a, ref report.EdgeCount);
+                start[math.min(a, b) + 1]++;
+                start[math.min(b, c) + 1]++;
+                start[math.min(c, a) + 1]++;
 
                 if (parent[a] < 0) { parent[a] = a; report.UsedVertexCount++; }
                 if (parent[b] < 0) { parent[b] = b; report.UsedVertexCount++; }
@@ -193,19 +199,59 @@ namespace RealtimeDestruction.Core
                 Union(parent, a, b);
                 Union(parent, a, c);
             }
+            for (int w = 0; w < welded; w++)
+                start[w + 1] += start[w];
 
-            for (int s = 0; s < capacity; s++)
+            // Pass 2: fill the buckets (start[w] runs up to the next bucket's start, then is shifted back).
+            for (int t = 0; t < triangles; t++)
             {
-                if (keys[s] == k_EmptyKey)
+                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
+                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
                     continue;
-                int2 n = counts[s];
-                int uses = n.x + n.y;
-                if (uses == 1)
-                    report.BoundaryEdges++;
-                else if (uses > 2)
-                    report.NonManifoldEdges++;
-                if (math.abs(n.x - n.y) > (uses & 1))
-                    report.MisorientedEdges++;
+                int a = ids[ia], b = ids[ib], c = ids[ic];
+                if (a == b || b == c || c == a)
+                    continue;
+                AddEntry(start, entries, a, b);
+                AddEntry(start, entries, b, c);
+                AddEntry(start, entries, c, a);
+            }
+            for (int w = welded; w > 0; w--)
+                start[w] = start[w - 1];
+            start[0] = 0;
+
+            // Pass 3: per bucket (edges whose smaller id is w), tally each distinct larger id's uses.
+            for (int w = 0; w < welded; w++)
+            {
+                int begin = start[w], end = start[w + 1];
+                for (int i = begin; i < end; i++)
+                {
+                    int m = entries[i] >> 1;
+                    if (stamp[m] != w)
+                    {
+                        stamp[m] = w;
+                        uses[m] = new int2(0, 0);
+                    }
+                    if ((entries[i] & 1) != 0)
+                        uses[m].x++;
+                    else
+                        uses[m].y++;
+                }
+                for (int i = begin; i < end; i++)
+                {
+                    int m = entries[i] >> 1;
+                    if (stamp[m] != w)
+                        continue; // already counted
+                    stamp[m] = ~w;
+                    int2 n = uses[m];
+                    int total = n.x + n.y;
+                    report.EdgeCount++;
+                    if (total == 1)
+                        report.BoundaryEdges++;
+                    else if (total > 2)
+                        report.NonManifoldEdges++;
+                    if (math.abs(n.x - n.y) > (total & 1))
+                        report.MisorientedEdges++;
+                }
             }
 
             for (int w = 0; w < welded; w++)
@@ -213,38 +259,21 @@ namespace RealtimeDestruction.Core
                     report.Components++;
 
             idList.Dispose();
-            keyList.Dispose();
-            countList.Dispose();
+            startList.Dispose();
+            entryList.Dispose();
+            stampList.Dispose();
+            useList.Dispose();
             componentList.Dispose();
             return report;
         }
 
-        static void AddEdge(ulong* keys, int2* counts, int mask, int from, int to, ref int edgeCount)
+        // Records the directed edge from -> to in the bucket of its smaller end: (larger end << 1) | (from < to).
+        static void AddEntry(int* start, int* entries, int from, int to)
         {
             bool forward = from < to;
-            uint lo = (uint)(forward ? from : to);
-            uint hi = (uint)(forward ? to : from);
-            ulong key = ((ulong)lo << 32) | hi;
-            ulong h = key * 0x9E3779B97F4A7C15UL;
-            int slot = (int)(h >> 32) & mask;
-            while (true)
-            {
-                ulong k = keys[slot];
-                if (k == key)
-                    break;
-                if (k == k_EmptyKey)
-                {
-                    keys[slot] = key;
-                    counts[slot] = new int2(0, 0);
-                    edgeCount++;
-                    break;
-                }
-                slot = (slot + 1) & mask;
-            }
-            if (forward)
-                counts[slot].x++;
-            else
-                counts[slot].y++;
+            int lo = forward ? from : to;
+            int hi = forward ? to : from;
+            entries[start[lo]++] = (hi << 1) | (forward ? 1 : 0);
         }
 
         static int Find(int* parent, int i)

@@ -24,18 +24,21 @@ namespace RealtimeDestruction.Core
     /// and their order, not on hashing or memory.</item>
     /// </list>
     /// <para>Cost: exact duplicates are found through a hash table, in expected O(1) each; the distinct positions then
-    /// go into a hash grid of cells just over <c>tol</c> wide, and each is compared with the points of its 27
-    /// neighbouring cells. Expected time is linear when a cell holds a bounded number of distinct positions (a
+    /// go into a hash grid of cells just over 2 <c>tol</c> wide, and each is compared with the points of the 8 cells
+    /// its tolerance ball can reach (its own and one neighbour per axis). Expected time is linear when a cell holds a bounded number of distinct positions (a
     /// tolerance small against the edge lengths); a tolerance as large as the mesh makes it quadratic.
-    /// Memory: about 4 ints per vertex of scratch from the caller's allocator, all released before returning.</para>
+    /// Memory: O(n) scratch from the caller's allocator (at most about 70 bytes per vertex), all released before
+    /// returning.</para>
     /// Single-threaded; the methods touch only their arguments, so separate calls may run on separate threads.
     /// </summary>
     public static unsafe class PositionWelder
     {
-        // The grid's cells are a little wider than the tolerance so that rounding in p / cell can never put two
-        // points within the tolerance two cells apart. Cell coordinates are clamped to +-k_MaxCell, which keeps
-        // them in int range; clamping is monotone, so close points still land in neighbouring cells.
-        const double k_CellScale = 1.001;
+        // The grid's cells are a little over twice the tolerance wide. A point within the tolerance of p is then
+        // less than half a cell from p on each axis, so on each axis it lies in p's cell or in the one neighbour on
+        // the side of p's nearer cell face: 2 x 2 x 2 = 8 cells to search, not 27. The 0.1% margin absorbs
+        // rounding in p / cell. Cell coordinates are clamped to +-k_MaxCell, which keeps them in int range;
+        // clamping is monotone and 1-Lipschitz, so the argument survives it.
+        const double k_CellScale = 2.002;
         const double k_MaxCell = 1.0e9;
 
         /// <summary>
@@ -175,13 +178,17 @@ namespace RealtimeDestruction.Core
             return i;
         }
 
-        static int CellCoordinate(float value, double inverseCell)
+        // The cell of a coordinate, and (through `side`) which neighbour its tolerance can reach: -1 when the
+        // coordinate is in the lower half of its cell, +1 otherwise.
+        static int CellCoordinate(float value, double inverseCell, out int side)
         {
             double v = value * inverseCell;
             if (v > k_MaxCell) v = k_MaxCell;
             if (v < -k_MaxCell) v = -k_MaxCell;
             int t = (int)v; // truncates toward zero
-            return v < t ? t - 1 : t;
+            int cell = v < t ? t - 1 : t;
+            side = v - cell < 0.5 ? -1 : 1;
+            return cell;
         }
 
         // Stage 2: unions between distinct finite positions at most `tolerance` apart.
@@ -218,16 +225,16 @@ namespace RealtimeDestruction.Core
                 float3 p = positions[i];
                 if (!IsFinite(p))
                     continue;
-                int cx = CellCoordinate(p.x, inverseCell);
-                int cy = CellCoordinate(p.y, inverseCell);
-                int cz = CellCoordinate(p.z, inverseCell);
+                int cx = CellCoordinate(p.x, inverseCell, out int sx);
+                int cy = CellCoordinate(p.y, inverseCell, out int sy);
+                int cz = CellCoordinate(p.z, inverseCell, out int sz);
 
                 int root = i; // i has not been united with anything yet
-                for (int dz = -1; dz <= 1; dz++)
-                for (int dy = -1; dy <= 1; dy++)
-                for (int dx = -1; dx <= 1; dx++)
+                for (int corner = 0; corner < 8; corner++)
                 {
-                    int x = cx + dx, y = cy + dy, z = cz + dz;
+                    int x = cx + ((corner & 1) != 0 ? sx : 0);
+                    int y = cy + ((corner & 2) != 0 ? sy : 0);
+                    int z = cz + ((corner & 4) != 0 ? sz : 0);
                     int slot = (int)(HashCell(x, y, z) & (uint)mask);
                     int head = -1;
                     while (heads[slot] >= 0)

@@ -257,6 +257,10 @@ namespace RealtimeDestruction.Core
             int* prev = cap.NodePrev.GetUnsafePtr();
             int* next = cap.NodeNext.GetUnsafePtr();
             int remaining = nodeCount;
+            start = CollapseCoincident(start, ref remaining, point, prev, next, p, triangles);
+            cap.Pending.Clear();
+            start = RemoveFlat(start, ref remaining, point, prev, next, p, sign, ref cap.Pending);
+            var z = BuildZOrder(ref cap, start, remaining, p, sign);
             int ear = start;
             int stop = ear;
             int mode = 0;
@@ -266,18 +270,14 @@ namespace RealtimeDestruction.Core
             {
                 int a = prev[ear], c = next[ear];
                 bool clip = mode < 2
-                    ? IsEar(ear, point, prev, next, p, sign, areaEpsilon, mode == 1)
+                    ? IsEar(ear, point, prev, next, p, sign, areaEpsilon, mode == 1, z)
                     : false;
                 if (!clip && mode == 2)
                 {
-                    // Last resort on a ring the strict tests reject (rounding, touching loops): clip the
-                    // most convex corner, so the loop still closes and the walk terminates.
-                    ear = MostConvex(ear, remaining, point, prev, next, p, sign, areaEpsilon);
-                    if (ear < 0)
-                    {
-                        triangles.ResizeUninitialized(firstTriangle);
-                        return false;
-                    }
+                    // Last resort on a ring the strict tests reject (rounding, a sliver of nearly collinear
+                    // points, touching loops): clip the most convex corner, however flat, so the ring still
+                    // closes topologically and the walk terminates. What is left then has next to no area.
+                    ear = MostConvex(ear, remaining, point, prev, next, p, sign);
                     a = prev[ear];
                     c = next[ear];
                     clip = true;
@@ -287,6 +287,7 @@ namespace RealtimeDestruction.Core
                     triangles.Add(new int3(point[a], point[ear], point[c]));
                     next[a] = c;
                     prev[c] = a;
+                    z.Remove(ear);
                     remaining--;
                     ear = c;
                     stop = c;
@@ -306,12 +307,85 @@ namespace RealtimeDestruction.Core
                 if (Orient(P(p, point, a, sign), P(p, point, ear, sign), P(p, point, c, sign)) != 0)
                     triangles.Add(new int3(point[a], point[ear], point[c]));
             }
-            if (remaining > 3)
+            if (remaining > 3 || !Reinsert(ref cap, triangles, firstTriangle))
             {
                 triangles.ResizeUninitialized(firstTriangle);
                 return false;
             }
             return true;
+        }
+
+        // A point in the middle of a straight run of the ring can never be an ear tip, and ears that graze it
+        // strand it; so straight-run points are taken out before clipping and put back afterwards by
+        // splitting the one triangle on the edge they lie on (Reinsert), which keeps the cap watertight
+        // without a single flat triangle.
+        static int RemoveFlat(int start, ref int remaining, int* point, int* prev, int* next, float2* p, double sign,
+            ref NativeList<int3> pending)
+        {
+            int n = start;
+            for (int steps = 0; steps < remaining && remaining > 3;)
+            {
+                int a = prev[n], c = next[n];
+                float2 pa = P(p, point, a, sign), pn = P(p, point, n, sign), pc = P(p, point, c, sign);
+                double o = Orient(pa, pn, pc);
+                double span = math.lengthsq(pc - pa);
+                bool between = math.dot(pn - pa, pc - pn) > 0f;
+                if (between && o * o <= 1e-24 * span * span && point[a] != point[c])
+                {
+                    pending.Add(new int3(point[a], point[c], point[n]));
+                    next[a] = c;
+                    prev[c] = a;
+                    remaining--;
+                    if (n == start)
+                        start = c;
+                    n = a;
+                    steps = 0;
+                    continue;
+                }
+                n = c;
+                steps++;
+            }
+            return start;
+        }
+
+        // Puts the straight-run points back, last removed first: the triangle holding the ring edge (a, c)
+        // a point was removed from becomes (a, point, x) and (point, c, x).
+        static bool Reinsert(ref CapScratch cap, NativeList<int3> triangles, int first)
+        {
+            int count = cap.Pending.Length;
+            if (count == 0)
+                return true;
+            ref var edges = ref cap.FlipEdges;
+            edges.Reset((triangles.Length - first + count * 2) * 3);
+            int3* t = triangles.GetUnsafePtr();
+            for (int i = first; i < triangles.Length; i++)
+                IndexTriangle(ref edges, t[i], i);
+            for (int k = count - 1; k >= 0; k--)
+            {
+                int3 e = cap.Pending[k];
+                if (!edges.TryGetValue(Directed(e.x, e.y), out int ti) || ti < 0)
+                    return false;
+                int3 tri = t[ti];
+                int x = tri.x == e.x ? tri.z : tri.y == e.x ? tri.x : tri.y;
+                var left = new int3(e.x, e.z, x);
+                var right = new int3(e.z, e.y, x);
+                t[ti] = left;
+                edges.Set(Directed(e.x, e.y), -1);
+                IndexTriangle(ref edges, left, ti);
+                triangles.Add(right);
+                t = triangles.GetUnsafePtr();
+                IndexTriangle(ref edges, right, triangles.Length - 1);
+            }
+            return true;
+        }
+
+        static ulong Directed(int a, int b) => ((ulong)(uint)a << 32) | (uint)b;
+
+        static void IndexTriangle(ref EdgeMap edges, int3 tri, int index)
+        {
+            edges.Set(Directed(tri.x, tri.y), index);
+            edges.Set(Directed(tri.y, tri.z), index);
+            edges.Set(Directed(tri.z, tri.x), index);
         }
 
         // Appends a loop as a circular list of nodes; returns its first node.
@@ -454,7 +528,8 @@ namespace RealtimeDestruction.Core
             return Orient(pa, pp, pb) <= 0 || Orient(pa, pb, pn) <= 0;
         }
 
-        static bool IsEar(int ear, int* point, int* prev, int* next, float2* p, double sign, double areaEpsilon, bool relaxed)
+        static bool IsEar(int ear, int* point, int* prev, int* next, float2* p, double sign, double areaEpsilon,
+            bool relaxed, ZOrder z)
         {
             int ia = prev[ear], ic = next[ear];
             float2 a = P(p, point, ia, sign), b = P(p, point, ear, sign), c = P(p, point, ic, sign);
@@ -470,27 +545,142 @@ namespace RealtimeDestruction.Core
                     return false;
             }
             int pa = point[ia], pb = point[ear], pc = point[ic];
-            // Only reflex (or flat) corners can lie inside an ear of a simple ring.
-            for (int n = next[ic]; n != ia; n = next[n])
-            {
-                int pn = point[n];
-                if (pn == pa || pn == pb || pn == pc)
-                    continue;
-                float2 q = P(p, point, n, sign);
-                if (Orient(P(p, point, prev[n], sign), q, P(p, point, next[n], sign)) > 0)
-                    continue;
-                double o1 = Orient(a, b, q), o2 = Orient(b, c, q), o3 = Orient(c, a, q);
-                bool inside = relaxed ? (o1 > 0 && o2 > 0 && o3 > 0) : (o1 >= 0 && o2 >= 0 && o3 >= 0);
-                if (inside)
+            // Only nodes inside the ear's bounding box can block it; in z-order they lie between the codes of
+            // the box's corners, so the search walks the z-list both ways from the ear and stops there.
+            uint minZ = z.Code(math.min(a, math.min(b, c)));
+            uint maxZ = z.Code(math.max(a, math.max(b, c)));
+            for (int n = z.Next[ear]; n >= 0 && z.Z[n] <= maxZ; n = z.Next[n])
+                if (Blocks(n, a, b, c, pa, pb, pc, point, prev, next, p, sign, relaxed))
                     return false;
-            }
+            for (int n = z.Prev[ear]; n >= 0 && z.Z[n] >= minZ; n = z.Prev[n])
+                if (Blocks(n, a, b, c, pa, pb, pc, point, prev, next, p, sign, relaxed))
+                    return false;
             return true;
         }
 
-        static int MostConvex(int start, int remaining, int* point, int* prev, int* next, float2* p, double sign, double areaEpsilon)
+        // Whether node n lies in the ear (a, b, c). Only reflex (or flat) corners can lie inside an ear of a
+        // simple ring; nodes at the ear's own points (bridge duplicates) do not count.
+        static bool Blocks(int n, float2 a, float2 b, float2 c, int pa, int pb, int pc, int* point, int* prev, int* next,
+            float2* p, double sign, bool relaxed)
         {
-            int best = -1;
-            double bestArea = areaEpsilon;
+            int pn = point[n];
+            if (pn == pa || pn == pb || pn == pc)
+                return false;
+            float2 q = P(p, point, n, sign);
+            if (Orient(P(p, point, prev[n], sign), q, P(p, point, next[n], sign)) > 0)
+                return false;
+            double o1 = Orient(a, b, q), o2 = Orient(b, c, q), o3 = Orient(c, a, q);
+            return relaxed ? (o1 > 0 && o2 > 0 && o3 > 0) : (o1 >= 0 && o2 >= 0 && o3 >= 0);
+        }
+
+        /// <summary>The ring's nodes in z-order (Morton order of their quantised working-frame positions), as a
+        /// doubly linked list, for the ear test's local search (the idea of mapbox's earcut).</summary>
+        struct ZOrder
+        {
+            public uint* Z;
+            public int* Prev;
+            public int* Next;
+            public float2 Min;
+            public float Scale;
+
+            public uint Code(float2 q)
+            {
+                float2 t = math.clamp((q - Min) * Scale, 0f, 32767f);
+                return Interleave((uint)t.x) | (Interleave((uint)t.y) << 1);
+            }
+
+            static uint Interleave(uint v)
+            {
+                v = (v | (v << 8)) & 0x00FF00FFu;
+                v = (v | (v << 4)) & 0x0F0F0F0Fu;
+                v = (v | (v << 2)) & 0x33333333u;
+                v = (v | (v << 1)) & 0x55555555u;
+                return v;
+            }
+
+            public void Remove(int n)
+            {
+                if (Prev[n] >= 0) Next[Prev[n]] = Next[n];
+                if (Next[n] >= 0) Prev[Next[n]] = Prev[n];
+            }
+        }
+
+        // Two different cap points can project to the very same 2D coordinates (a cut point a rounding step
+        // from a vertex on the plane). Orientation tests cannot see past a zero-length edge, so such a node is
+        // taken out of the ring up front with the (flat) triangle it spans with its neighbours, which keeps
+        // the cap's topology closed.
+        static int CollapseCoincident(int start, ref int remaining, int* point, int* prev, int* next, float2* p,
+            NativeList<int3> triangles)
+        {
+            int n = start;
+            for (int steps = 0; steps < remaining && remaining > 3;)
+            {
+                int m = next[n];
+                if (point[m] != point[n] && p[point[m]].Equals(p[point[n]]))
+                {
+                    int a = prev[n];
+                    triangles.Add(new int3(point[a], point[n], point[m]));
+                    next[a] = m;
+                    prev[m] = a;
+                    remaining--;
+                    if (n == start)
+                        start = m;
+                    n = a;
+                    steps = 0;
+                    continue;
+                }
+                n = m;
+                steps++;
+            }
+            return start;
+        }
+
+        static ZOrder BuildZOrder(ref CapScratch cap, int start, int remaining, float2* p, double sign)
+        {
+            int count = cap.NodePoint.Length;
+            int* point = cap.NodePoint.GetUnsafePtr();
+            int* next = cap.NodeNext.GetUnsafePtr();
+            float2 min = new float2(float.PositiveInfinity), max = new float2(float.NegativeInfinity);
+            int node = start;
+            for (int i = 0; i < remaining; i++, node = next[node])
+            {
+                float2 q = P(p, point, node, sign);
+                min = math.min(min, q);
+                max = math.max(max, q);
+            }
+            float extent = math.cmax(max - min);
+            cap.NodeZ.ResizeUninitialized(count);
+            cap.NodePrevZ.ResizeUninitialized(count);
+            cap.NodeNextZ.ResizeUninitialized(count);
+            var z = new ZOrder
+            {
+                Z = cap.NodeZ.GetUnsafePtr(),
+                Prev = cap.NodePrevZ.GetUnsafePtr(),
+                Next = cap.NodeNextZ.GetUnsafePtr(),
+                Min = min,
+                Scale = extent > 0f ? 32767f / extent : 0f,
+            };
+            cap.ZSort.Clear();
+            node = start;
+            for (int i = 0; i < remaining; i++, node = next[node])
+            {
+                z.Z[node] = z.Code(P(p, point, node, sign));
+                cap.ZSort.Add(((ulong)z.Z[node] << 32) | (uint)node);
+            }
+            cap.ZSort.Sort();
+            for (int i = 0; i < remaining; i++)
+            {
+                int n = (int)(cap.ZSort[i] & 0xFFFFFFFFu);
+                z.Prev[n] = i > 0 ? (int)(cap.ZSort[i - 1] & 0xFFFFFFFFu) : -1;
+                z.Next[n] = i + 1 < remaining ? (int)(cap.ZSort[i + 1] & 0xFFFFFFFFu) : -1;
+            }
+            return z;
+        }
+
+        static int MostConvex(int start, int remaining, int* point, int* prev, int* next, float2* p, double sign)
+        {
+            int best = start;
+            double bestArea = double.NegativeInfinity;
             int n = start;
             for (int i = 0; i < remaining; i++)
             {

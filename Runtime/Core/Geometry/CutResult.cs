@@ -11,7 +11,7 @@ namespace RealtimeDestruction.Core
         public int SplitTriangleCount;
         /// <summary>Whole triangles split at an edge midpoint to avoid a T-junction (four-way split only).</summary>
         public int MidpointSplitTriangleCount;
-        /// <summary>Input triangles skipped because two corners share an index or the area is exactly zero.</summary>
+        /// <summary>Input triangles skipped because two corners share an index or a position.</summary>
         public int DegenerateTriangleCount;
         /// <summary>Closed cap boundaries that were filled: outer loops.</summary>
         public int CapLoopCount;
@@ -26,6 +26,8 @@ namespace RealtimeDestruction.Core
         public int UncappedLoopCount;
         /// <summary>Cap triangles added to each output.</summary>
         public int CapTriangleCount;
+        /// <summary>How many times the plane was moved along its normal to avoid pinching a piece (0 normally).</summary>
+        public int NudgeCount;
 
         public bool IsError => Status >= CutStatus.EmptyMesh;
     }

@@ -30,10 +30,16 @@ namespace RealtimeDestruction.Core
     /// allocated except growth of <paramref name="scratch"/>, which the caller owns and disposes.</item>
     /// <item>Status: errors are detected before any work and leave both outputs empty; a plane that misses
     /// returns <see cref="CutStatus.NotCut"/> with the whole mesh on one side.</item>
+    /// <item>Grazing planes: when vertices or edges within the tolerance of the plane would pinch a piece
+    /// (two parts of one side meeting along the plane), the plane is moved along its normal by a few
+    /// tolerances, up to four times, and <see cref="CutResult.NudgeCount"/> says how often.</item>
     /// </list>
     /// </summary>
     public static unsafe class PlaneCut
     {
+        const int k_NudgeAttempts = 4;
+        const float k_NudgeTolerances = 3f;
+
         /// <summary>Cuts <paramref name="input"/> by <paramref name="plane"/>; see the class contract.</summary>
         public static CutResult Cut(in MeshBuffers input, CutPlane plane, in CutOptions options,
             ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
@@ -51,8 +57,20 @@ namespace RealtimeDestruction.Core
             if (result.Status != CutStatus.Cut)
                 return result;
 
-            var cutter = new PlaneCutter(input, plane.Normalized(), options, positive, negative, scratch);
-            cutter.Run(ref result);
+            // A plane grazing the mesh where two parts of one side meet (a crease on the plane) would pinch a
+            // piece: it is moved along its normal by a few tolerances and the cut made again.
+            var unit = plane.Normalized();
+            for (int attempt = 0; ; attempt++)
+            {
+                var cutter = new PlaneCutter(input, unit, options, positive, negative, scratch);
+                bool last = attempt >= k_NudgeAttempts;
+                if (cutter.Run(ref result, !last))
+                    break;
+                result = new CutResult();
+                result.NudgeCount = attempt + 1;
+                float step = k_NudgeTolerances * options.RelativeTolerance * cutter.Scale;
+                unit.Distance += (attempt % 2 == 0 ? 1f : -2f) * (attempt / 2 + 1) * step;
+            }
             return result;
         }
     }

@@ -43,10 +43,18 @@ namespace RealtimeDestruction.Core
         sbyte* m_Side;
         byte* m_Class;
 
+        OutputWriter m_OutPos;
+        OutputWriter m_OutNeg;
+        int* m_RemapPos;
+        int* m_RemapNeg;
+
         bool m_HasMidEdges;
         float3 m_MidMin;
         float3 m_MidMax;
         int m_MidSplits;
+
+        /// <summary>The mesh size the tolerance is relative to (valid once <see cref="Run"/> has classified).</summary>
+        public float Scale => m_Scale;
 
         public PlaneCutter(in MeshBuffers input, CutPlane unitPlane, in CutOptions options, MeshBuffers positive,
             MeshBuffers negative, CutScratch scratch)
@@ -68,7 +76,10 @@ namespace RealtimeDestruction.Core
             m_V = math.cross(m_Normal, m_U);
         }
 
-        public void Run(ref CutResult result)
+        /// <summary>Runs the cut. Returns false, having emitted nothing, when the plane grazes the mesh so
+        /// that a piece would not be edge-manifold (see <see cref="SectionIsManifold"/>) and
+        /// <paramref name="refuseNonManifold"/> asks for another plane instead.</summary>
+        public bool Run(ref CutResult result, bool refuseNonManifold)
         {
             m_VertexCount = m_In.Positions.Length;
             m_Stride = m_Layout.Stride;
@@ -85,16 +96,46 @@ namespace RealtimeDestruction.Core
                 CopyWhole(side > 0 ? m_Pos : m_Neg);
                 result.Status = CutStatus.NotCut;
                 result.WholeSide = side;
-                return;
+                return true;
             }
 
             result.Status = CutStatus.Cut;
             result.SplitTriangleCount = straddles;
             MakeCutPoints(triangleCount, straddles);
+            if (refuseNonManifold && !SectionIsManifold())
+                return false;
             if (m_Options.GenerateCaps)
                 BuildCap(ref result);
             Emit(ref result);
             result.MidpointSplitTriangleCount = m_MidSplits;
+            return true;
+        }
+
+        // The section is manifold when every boundary edge is used once net and every cap point ends exactly
+        // two boundary edges. A vertex or an edge of the mesh lying within the tolerance of the plane where two
+        // parts of one side meet (a crease resting on the plane) breaks this: the piece would be pinched there.
+        bool SectionIsManifold()
+        {
+            int points = m_S.CapPoints.Count;
+            m_S.Cap.InDegree.ResizeUninitialized(points);
+            int* uses = m_S.Cap.InDegree.GetUnsafePtr();
+            UnsafeUtility.MemClear(uses, (long)points * sizeof(int));
+            for (int i = 0; i < m_S.BoundaryEdges.Length; i++)
+            {
+                int3 e = m_S.BoundaryEdges[i];
+                int net = math.abs(e.z);
+                if (net > 1)
+                    return false;
+                if (net == 1)
+                {
+                    uses[e.x]++;
+                    uses[e.y]++;
+                }
+            }
+            for (int i = 0; i < points; i++)
+                if (uses[i] > 2)
+                    return false;
+            return true;
         }
 
         // ---- Pass 1: classification -------------------------------------------------------------------
@@ -137,9 +178,11 @@ namespace RealtimeDestruction.Core
             for (int t = 0; t < triangleCount; t++)
             {
                 int a = m_I[3 * t], b = m_I[3 * t + 1], c = m_I[3 * t + 2];
-                float3 pa = m_P[a];
-                float3 cross = math.cross(m_P[b] - pa, m_P[c] - pa);
-                if (a == b || b == c || c == a || (cross.x == 0f && cross.y == 0f && cross.z == 0f))
+                float3 pa = m_P[a], pb = m_P[b], pc = m_P[c];
+                // Degenerate: two corners are the same vertex or the same point. A needle of three distinct
+                // collinear points is kept, since it may be what closes the surface (its float cross product
+                // can round to zero even when its corners differ).
+                if (a == b || b == c || c == a || pa.Equals(pb) || pb.Equals(pc) || pc.Equals(pa))
                 {
                     m_Class[t] = k_Skip;
                     result.DegenerateTriangleCount++;
@@ -157,7 +200,7 @@ namespace RealtimeDestruction.Core
                     cls = k_Negative;
                 else
                     // In the plane: to the side the face looks away from, so it closes that side's piece.
-                    cls = math.dot(cross, m_Normal) > 0f ? k_Negative : k_Positive;
+                    cls = math.dot(math.cross(pb - pa, pc - pa), m_Normal) > 0f ? k_Negative : k_Positive;
                 m_Class[t] = cls;
                 if (cls == k_Straddle) straddles++;
                 else if (cls == k_Positive) positives++;
@@ -404,8 +447,12 @@ namespace RealtimeDestruction.Core
                 for (int i = 0; i < n; i++)
                     keys[i] = k_Unknown;
             }
-            m_Pos.Positions.Capacity = math.max(m_Pos.Positions.Capacity, n / 2 + 16);
-            m_Neg.Positions.Capacity = math.max(m_Neg.Positions.Capacity, n / 2 + 16);
+            m_RemapPos = m_S.RemapPositive.GetUnsafePtr();
+            m_RemapNeg = m_S.RemapNegative.GetUnsafePtr();
+            int triangles = m_In.Indices.Length / 3;
+            int extraVertices = 4 * result.SplitTriangleCount + 16;
+            m_OutPos.Begin(m_Pos, n / 2 + extraVertices, 3 * (triangles / 2 + 4 * result.SplitTriangleCount) + 48);
+            m_OutNeg.Begin(m_Neg, n / 2 + extraVertices, 3 * (triangles / 2 + 4 * result.SplitTriangleCount) + 48);
 
             int straddle = 0;
             int interior = m_Options.InteriorSubMesh;
@@ -428,15 +475,17 @@ namespace RealtimeDestruction.Core
                 }
                 if (s == interior)
                     EmitCaps();
-                m_Pos.CloseSubMesh();
-                m_Neg.CloseSubMesh();
+                m_OutPos.CloseSubMesh();
+                m_OutNeg.CloseSubMesh();
             }
             if (interior < 0)
             {
                 EmitCaps();
-                m_Pos.CloseSubMesh();
-                m_Neg.CloseSubMesh();
+                m_OutPos.CloseSubMesh();
+                m_OutNeg.CloseSubMesh();
             }
+            m_OutPos.End();
+            m_OutNeg.End();
         }
 
         void EmitWhole(int side, int a, int b, int c)
@@ -492,9 +541,8 @@ namespace RealtimeDestruction.Core
                 }
                 else
                 {
-                    var buffers = Buffers(side);
-                    float3 q0 = buffers.Positions[o0], q1 = buffers.Positions[o1];
-                    float3 q2 = buffers.Positions[o2], q3 = buffers.Positions[o3];
+                    float3 q0 = OutPosition(side, o0), q1 = OutPosition(side, o1);
+                    float3 q2 = OutPosition(side, o2), q3 = OutPosition(side, o3);
                     if (math.distancesq(q0, q2) <= math.distancesq(q1, q3))
                     {
                         AddTriangle(side, o0, o1, o2);
@@ -520,24 +568,28 @@ namespace RealtimeDestruction.Core
             }
         }
 
-        // A copy of the side's buffers: its native lists share their storage with the originals.
-        MeshBuffers Buffers(int side) => side > 0 ? m_Pos : m_Neg;
-
         void AddTriangle(int side, int a, int b, int c)
         {
-            var indices = Buffers(side).Indices;
-            indices.Add(a);
-            indices.Add(b);
-            indices.Add(c);
+            if (side > 0)
+                m_OutPos.AddTriangle(a, b, c);
+            else
+                m_OutNeg.AddTriangle(a, b, c);
         }
+
+        int AddVertex(int side, float3 position, float* attributes)
+        {
+            return side > 0 ? m_OutPos.AddVertex(position, attributes) : m_OutNeg.AddVertex(position, attributes);
+        }
+
+        float3 OutPosition(int side, int vertex) => side > 0 ? m_OutPos.Position(vertex) : m_OutNeg.Position(vertex);
 
         int Out(int side, int v)
         {
-            int* remap = side > 0 ? m_S.RemapPositive.GetUnsafePtr() : m_S.RemapNegative.GetUnsafePtr();
+            int* remap = side > 0 ? m_RemapPos : m_RemapNeg;
             int r = remap[v];
             if (r < 0)
             {
-                r = Buffers(side).AddVertex(m_P[v], m_A + (long)v * m_Stride);
+                r = AddVertex(side, m_P[v], m_A + (long)v * m_Stride);
                 remap[v] = r;
             }
             return r;
@@ -552,7 +604,7 @@ namespace RealtimeDestruction.Core
             int r = remap[cut];
             if (r < 0)
             {
-                r = Buffers(side).AddVertex(m_S.CutPosition[cut], m_S.CutAttributes.GetUnsafePtr() + (long)cut * m_Stride);
+                r = AddVertex(side, m_S.CutPosition[cut], m_S.CutAttributes.GetUnsafePtr() + (long)cut * m_Stride);
                 remap[cut] = r;
             }
             return r;
@@ -585,9 +637,9 @@ namespace RealtimeDestruction.Core
         // so the triangle across a UV seam gets the same position from its own pair.
         int MidVertex(int side, int u, int w)
         {
-            var buffers = Buffers(side);
             ref var map = ref (side > 0 ? ref m_S.MidOutPositive : ref m_S.MidOutNegative);
-            int index = map.GetOrAdd(EdgeMap.PairKey(u, w), buffers.Positions.Length, out bool added);
+            int next = side > 0 ? m_OutPos.VertexCount : m_OutNeg.VertexCount;
+            int index = map.GetOrAdd(EdgeMap.PairKey(u, w), next, out bool added);
             if (!added)
                 return index;
             float3 position = (m_P[u] + m_P[w]) * 0.5f;
@@ -595,7 +647,7 @@ namespace RealtimeDestruction.Core
             float* temp = m_S.VertexTemp.GetUnsafePtr();
             if (m_Stride > 0)
                 VertexAttributes.Midpoint(m_Layout, m_A + (long)u * m_Stride, m_A + (long)w * m_Stride, temp);
-            buffers.AddVertex(position, temp);
+            AddVertex(side, position, temp);
             return index;
         }
 
@@ -617,7 +669,7 @@ namespace RealtimeDestruction.Core
                 VertexAttributes.WriteCap(m_Layout, normal, m_U, math.dot(normal, m_Normal) > 0f ? 1f : -1f,
                     m_Options.CapColor, uv, temp);
             }
-            r = Buffers(side).AddVertex(position, temp);
+            r = AddVertex(side, position, temp);
             remap[point] = r;
             return r;
         }

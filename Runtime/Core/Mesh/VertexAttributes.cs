@@ -11,8 +11,8 @@ namespace RealtimeDestruction.Core
     {
         /// <summary>
         /// dst = a + t (b - a) for every float, then the normal and the tangent direction are renormalised
-        /// (falling back to a's when the blend cancels out) and the tangent sign is a's when a and b agree,
-        /// else the sign of the blend. <paramref name="dst"/> may not alias a or b.
+        /// (falling back to a's when the blend cancels out), the tangent made orthogonal to the normal, and the
+        /// tangent sign is a's when a and b agree, else the sign of the blend. <paramref name="dst"/> may not alias a or b.
         /// </summary>
         public static void Lerp(in VertexLayout layout, float* a, float* b, float t, float* dst)
         {
@@ -48,6 +48,14 @@ namespace RealtimeDestruction.Core
                 int o = layout.TangentOffset;
                 float3 d = new float3(dst[o], dst[o + 1], dst[o + 2]);
                 float3 fallback = new float3(a[o], a[o + 1], a[o + 2]);
+                if (layout.NormalOffset >= 0)
+                {
+                    // Blending two orthonormal frames need not stay orthogonal: take the tangent back into the
+                    // plane of the (already renormalised) normal.
+                    int no = layout.NormalOffset;
+                    float3 n = new float3(dst[no], dst[no + 1], dst[no + 2]);
+                    d -= n * math.dot(n, d);
+                }
                 d = math.normalizesafe(d, fallback);
                 dst[o] = d.x;
                 dst[o + 1] = d.y;

@@ -123,19 +123,31 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         }
 
         [Test]
-        public void Weld_ClosePointsOnEitherSideOfACellBoundary_ShareAnId()
+        public void Weld_ClosePairsAnywhereInTheGrid_ShareAnId()
         {
-            // Cells are about the tolerance wide; these pairs straddle boundaries on one, two and three axes.
-            const float tol = 0.5f;
-            var points = new[]
+            // Whatever the grid's cell size, some of these pairs straddle cell faces on one, two and three axes:
+            // p walks across several cells, and q sits just inside the tolerance in each of 26 directions.
+            const float tol = 0.05f;
+            int failures = 0, separated = 0;
+            for (int step = 0; step < 60; step++)
             {
-                new float3(0.4999f, 0f, 0f), new float3(0.5001f + 0.3f, 0f, 0f),
-                new float3(10.50f, 10.50f, 0f), new float3(10.52f, 10.52f, 0f),
-                new float3(-5.01f, -5.01f, -5.01f), new float3(-4.99f, -4.99f, -4.99f),
-            };
-            int[] ids = Weld(points, tol, out int unique);
-            Assert.That(ids, Is.EqualTo(new[] { 0, 0, 1, 1, 2, 2 }));
-            Assert.That(unique, Is.EqualTo(3));
+                float3 p = new float3(step, step * 0.7f, step * 0.3f) * (tol / 11f) - 0.05f;
+                for (int d = 0; d < 27; d++)
+                {
+                    var direction = new float3(d % 3 - 1, d / 3 % 3 - 1, d / 9 - 1);
+                    if (d == 13)
+                        continue; // (0, 0, 0)
+                    float3 unit = math.normalize(direction);
+                    int[] near = Weld(new[] { p, p + unit * (tol * 0.999f) }, tol, out _);
+                    if (near[1] != 0)
+                        failures++;
+                    int[] far = Weld(new[] { p, p + unit * (tol * 1.001f) }, tol, out _);
+                    if (far[1] != 1)
+                        separated++;
+                }
+            }
+            Assert.That(failures, Is.EqualTo(0), "pairs within the tolerance that did not weld");
+            Assert.That(separated, Is.EqualTo(0), "pairs beyond the tolerance that welded");
         }
 
         [Test]

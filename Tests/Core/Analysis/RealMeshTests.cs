@@ -27,6 +27,24 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             return report;
         }
 
+        [Test]
+        public void TestMeshes_FindTheSharedFolderOrSayWhy()
+        {
+            string directory = TestMeshes.FindDirectory(out string reason);
+            if (directory == null)
+                Assert.That(reason, Is.Not.Empty);
+            else
+                Assert.That(System.IO.File.Exists(System.IO.Path.Combine(directory, "spot.obj")), Is.True, directory);
+        }
+
+        [Test]
+        public void TestMeshes_CacheTheText()
+        {
+            string first = TestMeshes.ReadText("cow.obj");
+            string second = TestMeshes.ReadText("cow.obj");
+            Assert.That(ReferenceEquals(first, second), Is.True);
+        }
+
         [TestCase("spot.obj", 5856, 2930, 0)]
         [TestCase("cow.obj", 5804, 2903, 0)]
         [TestCase("fandisk.obj", 12946, 6475, 0)]

@@ -1,5 +1,4 @@
 // Assertions over MeshBuffers shared by tests: closed and oriented after welding, finite and well-formed attributes.
-using System;
 using NUnit.Framework;
 using RealtimeDestruction.Core;
 using Unity.Collections;

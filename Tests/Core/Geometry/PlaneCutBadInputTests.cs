@@ -131,7 +131,7 @@ namespace RealtimeDestruction.Tests.Core.Geometry
         public void DegenerateTriangles_AreSkippedAndCounted()
         {
             var mesh = Cube();
-            // Append a triangle with a repeated index and one of zero area (three collinear corners).
+            // Append a triangle with a repeated index: skipped and counted, the rest cut as usual.
             int a = mesh.Indices[0], b = mesh.Indices[1];
             mesh.Indices.Add(a); mesh.Indices.Add(a); mesh.Indices.Add(b);
             mesh.SubMeshes[0] = new SubMeshRange(0, mesh.Indices.Length);

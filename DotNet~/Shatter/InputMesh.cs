@@ -1,0 +1,232 @@
+// Loads what shatter fractures: an OBJ or OFF file, or the built-in sample; validates it and completes its attributes.
+using System;
+using System.Collections.Generic;
+using System.IO;
+using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Core.Fixtures;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Shatter
+{
+    /// <summary>
+    /// The input mesh, in its own coordinate frame, from <see cref="Allocator.Persistent"/> (disposed with this object).
+    /// It always has normals and UV0: when the file has none they are made here (<see cref="Generated"/> says which),
+    /// area-weighted vertex normals and a planar projection on the two longest axes of the bounds, so fragments and
+    /// caps always carry both.
+    /// </summary>
+    public sealed class InputMesh : IDisposable
+    {
+        public MeshBuffers Mesh;
+        /// <summary>One name per submesh: the OBJ's o/g/usemtl names joined by '/', or "surface".</summary>
+        public string[] SubMeshNames;
+        /// <summary>The path given on the command line, or null for the sample.</summary>
+        public string Path;
+        /// <summary>What the input is, for the report: the file name or a description of the sample.</summary>
+        public string Description;
+        /// <summary>Attributes made by the tool because the input lacked them ("normals", "uv").</summary>
+        public readonly List<string> Generated = new List<string>();
+
+        /// <summary>The built-in sample's description.</summary>
+        public const string SampleDescription = "built-in sample: UV sphere, radius 0.5, 48 x 24 segments";
+
+        /// <summary>Loads <paramref name="path"/> (.obj or .off), or the sample when it is null. Bad input throws
+        /// <see cref="UsageException"/> with a one-line reason; nothing native is left allocated then.</summary>
+        public static InputMesh Load(string path)
+        {
+            var input = new InputMesh { Path = path };
+            MeshBuffers raw;
+            if (path == null)
+            {
+                raw = UvSphereShape.Create(0.5f, 48, 24, Allocator.Persistent);
+                input.SubMeshNames = new[] { "surface" };
+                input.Description = SampleDescription;
+            }
+            else
+            {
+                raw = Read(path, out input.SubMeshNames);
+                input.Description = System.IO.Path.GetFileName(path);
+            }
+
+            bool keepRaw = false;
+            try
+            {
+                CutStatus status = MeshValidation.Validate(raw, -1);
+                if (status != CutStatus.Cut)
+                    throw new UsageException(Name(path) + ": " + Describe(status));
+                input.Mesh = Complete(raw, input.Generated, out keepRaw);
+            }
+            finally
+            {
+                if (!keepRaw)
+                    raw.Dispose();
+            }
+            return input;
+        }
+
+        public int TriangleCount => Mesh.IndexCount / 3;
+
+        public void Dispose()
+        {
+            if (Mesh.IsCreated)
+                Mesh.Dispose();
+        }
+
+        static string Name(string path) => path ?? "sample";
+
+        static MeshBuffers Read(string path, out string[] subMeshNames)
+        {
+            string text;
+            try
+            {
+                if (Directory.Exists(path))
+                    throw new UsageException("INPUT " + path + " is a folder, not a mesh file");
+                text = File.ReadAllText(path);
+            }
+            catch (FileNotFoundException) { throw new UsageException("INPUT not found: " + path); }
+            catch (DirectoryNotFoundException) { throw new UsageException("INPUT not found: " + path); }
+            catch (UnauthorizedAccessException) { throw new UsageException("INPUT cannot be read (permission denied): " + path); }
+            catch (IOException e) { throw new UsageException("INPUT cannot be read: " + path + ": " + e.Message); }
+            if (text.Trim().Length == 0)
+                throw new UsageException("INPUT is empty: " + path);
+
+            string name = System.IO.Path.GetFileName(path);
+            try
+            {
+                if (System.IO.Path.GetExtension(path).Equals(".off", StringComparison.OrdinalIgnoreCase))
+                {
+                    subMeshNames = new[] { "surface" };
+                    return OffReader.Parse(text, Allocator.Persistent, name);
+                }
+                MeshBuffers mesh = ObjReader.Parse(text, Allocator.Persistent, out subMeshNames, name);
+                for (int i = 0; i < subMeshNames.Length; i++)
+                    if (subMeshNames[i] == "default")
+                        subMeshNames[i] = "surface";
+                return mesh;
+            }
+            catch (FormatException e)
+            {
+                throw new UsageException(e.Message);
+            }
+        }
+
+        static string Describe(CutStatus status)
+        {
+            switch (status)
+            {
+                case CutStatus.EmptyMesh: return "the mesh is empty (no vertices or no triangles)";
+                case CutStatus.NonFinitePosition: return "a vertex position is NaN or infinite";
+                case CutStatus.IndexOutOfRange: return "a triangle index is out of range";
+                case CutStatus.IndexCountNotMultipleOfThree: return "the index count is not a multiple of 3";
+                default: return "the mesh is not valid (" + status + ")";
+            }
+        }
+
+        // Returns raw itself (isRaw) when it has normals and UV0, else a new copy with them added.
+        static unsafe MeshBuffers Complete(MeshBuffers raw, List<string> generated, out bool isRaw)
+        {
+            VertexLayout old = raw.Layout;
+            bool addNormals = !old.HasNormals, addUv = !old.HasUv(0);
+            isRaw = !addNormals && !addUv;
+            if (isRaw)
+                return raw;
+            if (addNormals) generated.Add("normals");
+            if (addUv) generated.Add("uv");
+
+            var dims = new UvDimensions();
+            for (int c = 0; c < VertexLayout.MaxUvChannels; c++)
+                dims[c] = old.UvDimension(c);
+            if (addUv)
+                dims[0] = 2;
+            VertexLayout layout = VertexLayout.Create(true, old.HasTangents, old.HasColors, dims);
+
+            int n = raw.VertexCount;
+            float3[] normals = addNormals ? VertexNormals(raw) : null;
+            Aabb bounds = MeshStats.Bounds(raw);
+            ProjectionAxes(bounds, out int ua, out int va, out float scale);
+
+            var mesh = new MeshBuffers(layout, n, raw.IndexCount, raw.SubMeshCount, Allocator.Persistent);
+            float* src = raw.Attributes.Length > 0 ? raw.Attributes.GetUnsafeReadOnlyPtr() : null;
+            float* dst = stackalloc float[math.max(1, layout.Stride)];
+            for (int v = 0; v < n; v++)
+            {
+                float* a = src + (long)v * old.Stride;
+                float3 p = raw.Positions[v];
+                float3 normal = addNormals ? normals[v] : new float3(a[old.NormalOffset], a[old.NormalOffset + 1], a[old.NormalOffset + 2]);
+                Write(dst, layout.NormalOffset, normal.x, normal.y, normal.z);
+                if (old.HasTangents)
+                    Copy(a + old.TangentOffset, dst + layout.TangentOffset, 4);
+                if (old.HasColors)
+                    Copy(a + old.ColorOffset, dst + layout.ColorOffset, 4);
+                for (int c = 0; c < VertexLayout.MaxUvChannels; c++)
+                {
+                    if (c == 0 && addUv)
+                        Write(dst, layout.UvOffset(0), (p[ua] - bounds.Min[ua]) / scale, (p[va] - bounds.Min[va]) / scale);
+                    else if (old.HasUv(c))
+                        Copy(a + old.UvOffset(c), dst + layout.UvOffset(c), old.UvDimension(c));
+                }
+                mesh.AddVertex(p, dst);
+            }
+            for (int i = 0; i < raw.IndexCount; i++)
+                mesh.Indices.Add(raw.Indices[i]);
+            for (int s = 0; s < raw.SubMeshCount; s++)
+                mesh.SubMeshes.Add(raw.SubMeshes[s]);
+            return mesh;
+        }
+
+        static unsafe void Write(float* dst, int offset, params float[] values)
+        {
+            for (int i = 0; i < values.Length; i++)
+                dst[offset + i] = values[i];
+        }
+
+        static unsafe void Copy(float* from, float* to, int count)
+        {
+            for (int i = 0; i < count; i++)
+                to[i] = from[i];
+        }
+
+        // Sum of the face normals cross(b - a, c - a) around each vertex (area-weighted), normalised; +Y where it cancels.
+        static float3[] VertexNormals(in MeshBuffers mesh)
+        {
+            var sum = new double[3 * mesh.VertexCount];
+            for (int i = 0; i + 2 < mesh.IndexCount; i += 3)
+            {
+                int a = mesh.Indices[i], b = mesh.Indices[i + 1], c = mesh.Indices[i + 2];
+                float3 pa = mesh.Positions[a], pb = mesh.Positions[b], pc = mesh.Positions[c];
+                double ux = (double)pb.x - pa.x, uy = (double)pb.y - pa.y, uz = (double)pb.z - pa.z;
+                double vx = (double)pc.x - pa.x, vy = (double)pc.y - pa.y, vz = (double)pc.z - pa.z;
+                double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+                Accumulate(sum, a, nx, ny, nz);
+                Accumulate(sum, b, nx, ny, nz);
+                Accumulate(sum, c, nx, ny, nz);
+            }
+            var normals = new float3[mesh.VertexCount];
+            for (int v = 0; v < normals.Length; v++)
+            {
+                double x = sum[3 * v], y = sum[3 * v + 1], z = sum[3 * v + 2];
+                double length = Math.Sqrt(x * x + y * y + z * z);
+                normals[v] = length > 0 ? new float3((float)(x / length), (float)(y / length), (float)(z / length)) : new float3(0, 1, 0);
+            }
+            return normals;
+        }
+
+        static void Accumulate(double[] sum, int v, double x, double y, double z)
+        {
+            sum[3 * v] += x;
+            sum[3 * v + 1] += y;
+            sum[3 * v + 2] += z;
+        }
+
+        // The planar UV projection's axes: the two longest of the bounds, one UV unit across the longest.
+        static void ProjectionAxes(Aabb bounds, out int u, out int v, out float scale)
+        {
+            float3 size = bounds.Size;
+            int shortest = size.x <= size.y && size.x <= size.z ? 0 : size.y <= size.z ? 1 : 2;
+            u = shortest == 0 ? 2 : 0;
+            v = shortest == 1 ? 2 : 1;
+            scale = math.max(math.cmax(size), 1e-20f);
+        }
+    }
+}

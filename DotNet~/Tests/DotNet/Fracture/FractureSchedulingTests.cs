@@ -1,0 +1,102 @@
+// The fracture on the stand-in job system: same pieces on any worker count, and nothing leaked.
+using NUnit.Framework;
+using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Support;
+using Unity.Collections;
+using Unity.Jobs.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Tests.DotNet.Fracture
+{
+    [LeakChecked]
+    public class FractureSchedulingTests
+    {
+        static FractureSettings Settings(in MeshBuffers mesh)
+        {
+            var bounds = MeshStats.Bounds(mesh);
+            var settings = FractureSettings.Default;
+            settings.Generations = 5;
+            settings.Seed = 21u;
+            settings.ImpactPoint = new float3(bounds.Center.x, bounds.Max.y, bounds.Center.z);
+            return settings;
+        }
+
+        [Test]
+        public void AnyWorkerCount_GivesTheSamePieces([Values(1, 2, 4)] int workers)
+        {
+            var sphere = UvSphereShape.Create(1f, 32, 16, Allocator.Persistent);
+            int before = JobsUtility.JobWorkerCount;
+            JobsUtility.JobWorkerCount = 1;
+            var reference = RealtimeDestruction.Core.Fracture.Schedule(sphere, Settings(sphere));
+            var expected = reference.Complete(Allocator.Persistent);
+            JobsUtility.JobWorkerCount = workers;
+            var operation = RealtimeDestruction.Core.Fracture.Schedule(sphere, Settings(sphere));
+            var actual = operation.Complete(Allocator.Persistent);
+            JobsUtility.JobWorkerCount = before;
+            try
+            {
+                Assert.That(actual.Count, Is.EqualTo(expected.Count));
+                Assert.That(actual.Meshes.Positions.Length, Is.EqualTo(expected.Meshes.Positions.Length));
+                for (int i = 0; i < expected.Meshes.Positions.Length; i++)
+                    Assert.That(math.asuint(actual.Meshes.Positions[i]), Is.EqualTo(math.asuint(expected.Meshes.Positions[i])));
+            }
+            finally
+            {
+                expected.Dispose();
+                actual.Dispose();
+                reference.Dispose();
+                operation.Dispose();
+                sphere.Dispose();
+            }
+        }
+
+        [Test]
+        public void Schedule_DoesNotBlock_CompletesWhenPolled()
+        {
+            var sphere = UvSphereShape.Create(1f, 48, 24, Allocator.Persistent);
+            var operation = new FractureOperation().Schedule(sphere, Settings(sphere));
+            int polls = 0;
+            while (!operation.IsCompleted && polls < 100000)
+            {
+                polls++;
+                System.Threading.Thread.Sleep(1);
+            }
+            Assert.That(operation.IsCompleted, Is.True);
+            var result = operation.Complete(Allocator.Persistent);
+            Assert.That(result.Count, Is.GreaterThan(1));
+            result.Dispose();
+            operation.Dispose();
+            sphere.Dispose();
+        }
+
+        [Test]
+        public void ReusedOperation_AllocatesNoNewNativeMemoryOnceWarm()
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var operation = new FractureOperation();
+            // Warm up twice: buffers grow to the largest piece sizes seen.
+            for (int i = 0; i < 2; i++)
+                operation.Run(sphere, Settings(sphere)).Complete(Allocator.Persistent).Dispose();
+            UnityStandIns.NativeLeakTracker.CaptureStackTraces = true;
+            int mark = UnityStandIns.NativeLeakTracker.Mark();
+            operation.Run(sphere, Settings(sphere));
+            var result = operation.Complete(Allocator.Persistent);
+            int live = UnityStandIns.NativeLeakTracker.LiveCountSince(mark);
+            string what = string.Join("\n", UnityStandIns.NativeLeakTracker.LiveSince(mark));
+            result.Dispose();
+            operation.Dispose();
+            sphere.Dispose();
+            // The result handed over is new (its lists); nothing else may be.
+            Assert.That(live, Is.LessThanOrEqualTo(2 * (5 + 1)), "only (a header and a buffer per list) the handed-over result's buffers are new:\n" + what);
+        }
+
+        [Test]
+        public void DisposingWithoutCompleting_WaitsAndFreesEverything()
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var operation = RealtimeDestruction.Core.Fracture.Schedule(sphere, Settings(sphere));
+            operation.Dispose();
+            sphere.Dispose();
+        }
+    }
+}

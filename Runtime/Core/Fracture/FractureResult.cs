@@ -1,0 +1,35 @@
+// The pieces of a fracture: meshes in one batch, with their lineage and mass properties.
+using System;
+using Unity.Collections;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Output of <see cref="Fracture"/>: piece i is mesh i of <see cref="Meshes"/> and entry i of
+    /// <see cref="Pieces"/>. Every piece has the input's submeshes plus one interior submesh, the last, holding
+    /// the caps. Owned by the caller, who disposes it.
+    /// </summary>
+    public struct FractureResult : IDisposable
+    {
+        /// <summary><see cref="CutStatus.Cut"/> on success, else the validation error of the input (no pieces).</summary>
+        public CutStatus Status;
+        public MeshBatch Meshes;
+        public NativeList<FracturePiece> Pieces;
+
+        public int Count => Pieces.IsCreated ? Pieces.Length : 0;
+        public bool IsCreated => Pieces.IsCreated;
+
+        public FractureResult(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
+        {
+            Status = CutStatus.Cut;
+            Meshes = new MeshBatch(layout, 64, 64, allocator);
+            Pieces = new NativeList<FracturePiece>(8, allocator);
+        }
+
+        public void Dispose()
+        {
+            Meshes.Dispose();
+            if (Pieces.IsCreated) Pieces.Dispose();
+        }
+    }
+}

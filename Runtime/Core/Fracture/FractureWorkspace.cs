@@ -1,0 +1,40 @@
+// Scratch memory of one fracture job: a cut's buffers and the island splitter's.
+using System;
+using Unity.Collections;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>Buffers one <see cref="FractureGenerationJob"/> works in. Reused by later jobs of the same
+    /// dependency chain, so a fracture allocates them once and a pooled operation never again.</summary>
+    internal struct FractureWorkspace : IDisposable
+    {
+        public CutScratch Cut;
+        public IslandScratch Islands;
+        public MeshBuffers Piece;
+        public MeshBuffers Positive;
+        public MeshBuffers Negative;
+        public MeshBatch Parts;
+
+        public FractureWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
+        {
+            Cut = new CutScratch(allocator);
+            Islands = new IslandScratch(allocator);
+            Piece = new MeshBuffers(layout, 64, 64, 4, allocator);
+            Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
+            Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
+            Parts = new MeshBatch(layout, 64, 64, allocator);
+        }
+
+        public bool IsCreated => Piece.IsCreated;
+
+        public void Dispose()
+        {
+            Cut.Dispose();
+            Islands.Dispose();
+            Piece.Dispose();
+            Positive.Dispose();
+            Negative.Dispose();
+            Parts.Dispose();
+        }
+    }
+}

@@ -1,0 +1,330 @@
+// Splits a mesh into its connected parts (islands), connected through welded positions, in expected linear time.
+using System;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Finds the connected parts of a triangle mesh and copies each into its own mesh. A plane cut returns closed
+    /// pieces, but a piece of a concave mesh may hold several disconnected parts (a U cut across both arms leaves the
+    /// two arm tips in one output); each must become its own fragment with its own mass and collider.
+    /// <para>Contract.</para>
+    /// <list type="bullet">
+    /// <item>Connectivity: two triangles are in the same part when they share a corner position, compared exactly
+    /// (component by component, so -0 equals +0), not a vertex index. UV, normal and hard-edge seams, whose vertices
+    /// share a position but not an index, therefore do not split a part. Parts that merely touch at a bit-identical
+    /// position (a vertex, an edge or a face) count as one part.</item>
+    /// <item>Order: parts are numbered by their first triangle in the index list, so the output depends only on the
+    /// input, not on hashing or memory.</item>
+    /// <item>Output: each part is appended to the caller's <see cref="MeshBatch"/> (whose layout must be the mesh's)
+    /// after what it already holds. Every part has the input's submesh count, in the same order (a submesh with no
+    /// triangle in that part is empty), keeps its triangles' order and winding within each submesh, and holds only
+    /// the vertices its triangles use, in their input order, re-indexed from 0, with positions and attributes copied
+    /// bit for bit. A mesh of one part is appended as it is (a copy, unused vertices included).</item>
+    /// <item>Input: a mesh with no triangle gives no part. Any other mesh must pass
+    /// <see cref="MeshValidation.Validate"/> (created, finite positions, indices in range, submeshes tiling the index
+    /// list); otherwise an <see cref="ArgumentException"/> is thrown before anything is appended.</item>
+    /// <item>Cost: expected O(vertices + indices + parts x submeshes) time: an exact-position hash table (the weld
+    /// of <see cref="PositionWelder"/> at tolerance 0) and a union-find with union by size and path halving.
+    /// Memory: only growth of the output batch and of the caller's <see cref="IslandScratch"/>. Single-threaded;
+    /// separate calls with separate scratch and output may run concurrently.</item>
+    /// </list>
+    /// </summary>
+    public static unsafe class IslandSplitter
+    {
+        /// <summary>
+        /// The number of connected parts of <paramref name="mesh"/> (see the class contract), without copying anything.
+        /// </summary>
+        public static int Count(in MeshBuffers mesh, ref IslandScratch scratch)
+        {
+            if (!CheckInput(mesh, ref scratch))
+                return 0;
+            return Label(mesh, ref scratch);
+        }
+
+        /// <summary>
+        /// Appends every connected part of <paramref name="mesh"/> to <paramref name="output"/> (see the class
+        /// contract) and returns how many were appended: 0 for a mesh without triangles, 1 when it is connected.
+        /// </summary>
+        public static int Split(in MeshBuffers mesh, ref MeshBatch output, ref IslandScratch scratch)
+        {
+            if (!output.IsCreated)
+                throw new ArgumentException("IslandSplitter.Split: the output batch is not created");
+            if (mesh.IsCreated && mesh.Layout != output.Layout)
+                throw new ArgumentException("IslandSplitter.Split: the mesh's vertex layout differs from the output batch's");
+            if (!CheckInput(mesh, ref scratch))
+                return 0;
+            int parts = Label(mesh, ref scratch);
+            if (parts == 1)
+                output.Add(mesh);
+            else if (parts > 1)
+                WriteParts(mesh, parts, ref output, ref scratch);
+            return parts;
+        }
+
+        // True when there are triangles to label; throws on invalid input.
+        static bool CheckInput(in MeshBuffers mesh, ref IslandScratch scratch)
+        {
+            if (!scratch.IsCreated)
+                throw new ArgumentException("IslandSplitter: the scratch is not created");
+            CutStatus status = MeshValidation.Validate(mesh, -1);
+            if (status == CutStatus.EmptyMesh)
+                return false;
+            if (status != CutStatus.Cut)
+                ThrowInvalid(status);
+            return true;
+        }
+
+        // One literal message per failure (Burst keeps literal exception messages).
+        static void ThrowInvalid(CutStatus status)
+        {
+            switch (status)
+            {
+                case CutStatus.NonFinitePosition:
+                    throw new ArgumentException("IslandSplitter: a vertex position is NaN or infinite");
+                case CutStatus.IndexCountNotMultipleOfThree:
+                    throw new ArgumentException("IslandSplitter: the index count is not a multiple of three");
+                case CutStatus.IndexOutOfRange:
+                    throw new ArgumentException("IslandSplitter: an index is negative or not less than the vertex count");
+                case CutStatus.InvalidSubMeshes:
+                    throw new ArgumentException("IslandSplitter: the submeshes do not tile the index list in order");
+                case CutStatus.AttributeCountMismatch:
+                    throw new ArgumentException("IslandSplitter: the attribute count is not vertex count x stride");
+                default:
+                    throw new ArgumentException("IslandSplitter: the mesh is not created");
+            }
+        }
+
+        static int Find(int* parent, int i)
+        {
+            // Path halving: every visited node skips to its grandparent.
+            while (parent[i] >= 0)
+            {
+                int p = parent[i];
+                int grand = parent[p];
+                if (grand < 0)
+                    return p;
+                parent[i] = grand;
+                i = grand;
+            }
+            return i;
+        }
+
+        static void Union(int* parent, int a, int b)
+        {
+            a = Find(parent, a);
+            b = Find(parent, b);
+            if (a == b)
+                return;
+            // Roots hold -(size): attach the smaller set under the larger.
+            if (parent[a] > parent[b])
+            {
+                int t = a;
+                a = b;
+                b = t;
+            }
+            parent[a] += parent[b];
+            parent[b] = a;
+        }
+
+        // vertexPosition[v] = a dense id shared exactly by the vertices whose positions compare equal, numbered in
+        // order of first appearance. Returns the number of ids. Load factor at most 1/2, linear probing.
+        static int WeldExact(float3* positions, int vertexCount, int* vertexPosition, ref IslandScratch scratch)
+        {
+            int capacity = math.ceilpow2(math.max(16, vertexCount * 2));
+            int mask = capacity - 1;
+            scratch.Table.ResizeUninitialized(capacity);
+            int* table = scratch.Table.GetUnsafePtr();
+            UnsafeUtility.MemSet(table, 0xFF, (long)capacity * sizeof(int));
+            int count = 0;
+            for (int v = 0; v < vertexCount; v++)
+            {
+                float3 p = positions[v];
+                int slot = (int)(Hash(p) & (uint)mask);
+                while (true)
+                {
+                    int j = table[slot];
+                    if (j < 0)
+                    {
+                        table[slot] = v;
+                        vertexPosition[v] = count++;
+                        break;
+                    }
+                    float3 q = positions[j];
+                    if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    {
+                        vertexPosition[v] = vertexPosition[j];
+                        break;
+                    }
+                    slot = (slot + 1) & mask;
+                }
+            }
+            return count;
+        }
+
+        static uint Hash(float3 p)
+        {
+            // Adding +0 turns -0 into +0, so positions that compare equal hash alike.
+            uint3 u = math.asuint(p + 0f);
+            uint h = u.x * 0x8DA6B343u ^ u.y * 0xD8163841u ^ u.z * 0xCB1AB31Fu;
+            h ^= h >> 15;
+            h *= 0x2C1B3C6Du;
+            h ^= h >> 12;
+            return h;
+        }
+
+        // Welds positions, unites the corners of every triangle and numbers the parts by first triangle. Leaves
+        // VertexPosition, PositionPart (per position id) and TrianglePart filled. Returns the part count.
+        static int Label(in MeshBuffers mesh, ref IslandScratch scratch)
+        {
+            int vertexCount = mesh.VertexCount;
+            int triangleCount = mesh.IndexCount / 3;
+            float3* positions = mesh.Positions.GetUnsafeReadOnlyPtr();
+            int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
+
+            scratch.VertexPosition.ResizeUninitialized(vertexCount);
+            int* vertexPosition = scratch.VertexPosition.GetUnsafePtr();
+            int positionCount = WeldExact(positions, vertexCount, vertexPosition, ref scratch);
+
+            scratch.Parent.ResizeUninitialized(positionCount);
+            int* parent = scratch.Parent.GetUnsafePtr();
+            UnsafeUtility.MemSet(parent, 0xFF, (long)positionCount * sizeof(int)); // every id a root of size 1
+            for (int t = 0; t < triangleCount; t++)
+            {
+                int a = vertexPosition[indices[3 * t]];
+                Union(parent, a, vertexPosition[indices[3 * t + 1]]);
+                Union(parent, a, vertexPosition[indices[3 * t + 2]]);
+            }
+
+            scratch.PositionPart.ResizeUninitialized(positionCount);
+            int* positionPart = scratch.PositionPart.GetUnsafePtr();
+            UnsafeUtility.MemSet(positionPart, 0xFF, (long)positionCount * sizeof(int));
+            scratch.TrianglePart.ResizeUninitialized(triangleCount);
+            int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
+            int parts = 0;
+            for (int t = 0; t < triangleCount; t++)
+            {
+                int root = Find(parent, vertexPosition[indices[3 * t]]);
+                if (positionPart[root] < 0)
+                    positionPart[root] = parts++;
+                trianglePart[t] = positionPart[root];
+            }
+            // Spread each root's part to every id of its set (ids no triangle uses stay -1). A root's own entry is
+            // final before any member reads it, and members only write their own entry.
+            for (int id = 0; id < positionCount; id++)
+                positionPart[id] = positionPart[Find(parent, id)];
+            return parts;
+        }
+
+        static void WriteParts(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch)
+        {
+            int vertexCount = mesh.VertexCount;
+            int subMeshCount = mesh.SubMeshCount;
+            int stride = mesh.Layout.Stride;
+            float3* positions = mesh.Positions.GetUnsafeReadOnlyPtr();
+            float* attributes = stride > 0 ? mesh.Attributes.GetUnsafeReadOnlyPtr() : null;
+            int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
+            SubMeshRange* subMeshes = mesh.SubMeshes.GetUnsafeReadOnlyPtr();
+            int* vertexPosition = scratch.VertexPosition.GetUnsafePtr();
+            int* positionPart = scratch.PositionPart.GetUnsafePtr();
+            int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
+
+            // Vertices: keep the used ones, numbered within their part in input order.
+            scratch.VertexRemap.ResizeUninitialized(vertexCount);
+            int* remap = scratch.VertexRemap.GetUnsafePtr();
+            UnsafeUtility.MemSet(remap, 0xFF, (long)vertexCount * sizeof(int));
+            int indexCount = mesh.IndexCount;
+            for (int i = 0; i < indexCount; i++)
+                remap[indices[i]] = 0;
+            scratch.PartVertexStart.ResizeUninitialized(parts + 1);
+            int* vertexStart = scratch.PartVertexStart.GetUnsafePtr();
+            UnsafeUtility.MemClear(vertexStart, (long)(parts + 1) * sizeof(int));
+            for (int v = 0; v < vertexCount; v++)
+                if (remap[v] == 0)
+                    remap[v] = vertexStart[positionPart[vertexPosition[v]]]++;
+
+            // Indices: count per part and submesh.
+            int cells = parts * subMeshCount;
+            scratch.PartIndexCursor.ResizeUninitialized(cells);
+            int* cursor = scratch.PartIndexCursor.GetUnsafePtr();
+            UnsafeUtility.MemClear(cursor, (long)cells * sizeof(int));
+            for (int s = 0; s < subMeshCount; s++)
+            {
+                int first = subMeshes[s].IndexStart / 3, end = first + subMeshes[s].IndexCount / 3;
+                for (int t = first; t < end; t++)
+                    cursor[trianglePart[t] * subMeshCount + s] += 3;
+            }
+
+            // Entries and submesh ranges; counts become starts (vertices relative to the first part's first vertex,
+            // index cursors absolute in the batch).
+            int vertexBase = output.Positions.Length;
+            int indexBase = output.Indices.Length;
+            int subMeshBase = output.SubMeshes.Length;
+            int entryBase = output.Entries.Length;
+            output.Entries.ResizeUninitialized(entryBase + parts);
+            output.SubMeshes.ResizeUninitialized(subMeshBase + cells);
+            MeshBatchEntry* entries = output.Entries.GetUnsafePtr() + entryBase;
+            SubMeshRange* ranges = output.SubMeshes.GetUnsafePtr() + subMeshBase;
+            int vertexRun = 0, indexRun = 0;
+            for (int p = 0; p < parts; p++)
+            {
+                int partVertices = vertexStart[p];
+                vertexStart[p] = vertexRun;
+                int partIndexStart = indexRun;
+                for (int s = 0; s < subMeshCount; s++)
+                {
+                    int count = cursor[p * subMeshCount + s];
+                    ranges[p * subMeshCount + s] = new SubMeshRange(indexRun - partIndexStart, count);
+                    cursor[p * subMeshCount + s] = indexBase + indexRun;
+                    indexRun += count;
+                }
+                entries[p] = new MeshBatchEntry
+                {
+                    VertexStart = vertexBase + vertexRun,
+                    VertexCount = partVertices,
+                    IndexStart = indexBase + partIndexStart,
+                    IndexCount = indexRun - partIndexStart,
+                    SubMeshStart = subMeshBase + p * subMeshCount,
+                    SubMeshCount = subMeshCount,
+                };
+                vertexRun += partVertices;
+            }
+
+            // Vertex data.
+            output.Positions.ResizeUninitialized(vertexBase + vertexRun);
+            output.Attributes.ResizeUninitialized((vertexBase + vertexRun) * stride);
+            float3* outPositions = output.Positions.GetUnsafePtr() + vertexBase;
+            float* outAttributes = stride > 0 ? output.Attributes.GetUnsafePtr() + (long)vertexBase * stride : null;
+            for (int v = 0; v < vertexCount; v++)
+            {
+                int local = remap[v];
+                if (local < 0)
+                    continue;
+                int at = vertexStart[positionPart[vertexPosition[v]]] + local;
+                outPositions[at] = positions[v];
+                float* from = attributes + (long)v * stride;
+                float* to = outAttributes + (long)at * stride;
+                for (int k = 0; k < stride; k++)
+                    to[k] = from[k];
+            }
+
+            // Index data, submesh by submesh, triangles in input order.
+            output.Indices.ResizeUninitialized(indexBase + indexRun);
+            int* outIndices = output.Indices.GetUnsafePtr();
+            for (int s = 0; s < subMeshCount; s++)
+            {
+                int first = subMeshes[s].IndexStart / 3, end = first + subMeshes[s].IndexCount / 3;
+                for (int t = first; t < end; t++)
+                {
+                    int cell = trianglePart[t] * subMeshCount + s;
+                    int* dst = outIndices + cursor[cell];
+                    dst[0] = remap[indices[3 * t]];
+                    dst[1] = remap[indices[3 * t + 1]];
+                    dst[2] = remap[indices[3 * t + 2]];
+                    cursor[cell] += 3;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,116 @@
+// One job of a fracture generation: cuts its share of the parent's pieces, splits islands, keeps the budget.
+using Unity.Burst;
+using Unity.Collections;
+using Unity.Jobs;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// Cuts the pieces of one half of a parent slot (or all of them, <see cref="Half"/> = -1) with one plane
+    /// each, splits both sides into their connected parts and writes them to <see cref="Output"/>. A piece is
+    /// passed on whole when it is too small, too far from the impact, the plane misses it twice, or cutting it
+    /// would exceed the slot's piece budget. The two sibling jobs of a parent read it concurrently, read-only.
+    /// Deterministic: each piece's plane depends only on the seed and the piece's id.
+    /// </summary>
+    [BurstCompile]
+    internal struct FractureGenerationJob : IJob
+    {
+        [ReadOnly] public MeshBatch Parent;
+        [ReadOnly] public NativeList<FracturePiece> ParentPieces;
+        [ReadOnly] public NativeArray<int> ParentBudget;
+        public int Half;
+        public int Generation;
+        public bool ComputeMass;
+        public int InteriorSubMesh;
+        public FractureSettings Settings;
+
+        public MeshBatch Output;
+        public NativeList<FracturePiece> OutputPieces;
+        public NativeArray<int> OutputBudget;
+        public FractureWorkspace Work;
+
+        public void Execute()
+        {
+            Output.Clear(Parent.Layout);
+            OutputPieces.Clear();
+            int count = Parent.Count;
+            int middle = (count + 1) / 2;
+            int first = Half == 1 ? middle : 0;
+            int end = Half == 0 ? middle : count;
+            int parentBudget = ParentBudget[0];
+            int extra = math.max(0, parentBudget - count);
+            int budget = Half < 0 ? math.max(parentBudget, count)
+                : Half == 0 ? (end - first) + (extra - extra / 2)
+                : (end - first) + extra / 2;
+            OutputBudget[0] = budget;
+
+            var options = Settings.Cut;
+            options.InteriorSubMesh = InteriorSubMesh;
+            for (int k = first; k < end; k++)
+            {
+                FracturePiece piece = ParentPieces[k];
+                int remaining = end - k - 1;
+                if (!(Output.Count + remaining + 2 <= budget) || !FracturePlanner.ShouldCut(Settings, piece.Bounds) ||
+                    !TryCut(k, piece, options, budget - remaining))
+                    PassOn(k, piece);
+            }
+            if (ComputeMass)
+                FractureMass.ComputeAll(ref Output, ref OutputPieces, Settings.Density, ref Work.Piece);
+        }
+
+        void PassOn(int k, FracturePiece piece)
+        {
+            Output.AddFrom(Parent, k);
+            OutputPieces.Add(piece);
+        }
+
+        bool TryCut(int k, FracturePiece piece, CutOptions options, int maxOutput)
+        {
+            Parent.CopyTo(k, ref Work.Piece);
+            var random = FracturePlanner.PieceRandom(Settings.Seed, piece.Id);
+            CutPlane plane = FracturePlanner.PlaneFor(Settings, piece.Bounds, ref random);
+            CutResult result = PlaneCut.Cut(Work.Piece, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+            if (result.Status == CutStatus.NotCut)
+            {
+                // A plane through the mean of the vertices always has vertices on both sides.
+                plane = CutPlane.FromPointNormal(VertexMean(Work.Piece), plane.Normal);
+                result = PlaneCut.Cut(Work.Piece, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+            }
+            if (result.Status != CutStatus.Cut)
+                return false;
+
+            Work.Parts.Clear(Parent.Layout);
+            IslandSplitter.Split(Work.Negative, ref Work.Parts, ref Work.Islands);
+            IslandSplitter.Split(Work.Positive, ref Work.Parts, ref Work.Islands);
+            if (Output.Count + Work.Parts.Count > maxOutput)
+                return false;
+            for (int p = 0; p < Work.Parts.Count; p++)
+            {
+                int index = Output.AddFrom(Work.Parts, p);
+                OutputPieces.Add(new FracturePiece
+                {
+                    Generation = Generation,
+                    Id = FracturePlanner.ChildId(piece.Id, p),
+                    Parent = piece.Id,
+                    Bounds = FractureMass.Bounds(Output, index),
+                });
+            }
+            return true;
+        }
+
+        static float3 VertexMean(in MeshBuffers mesh)
+        {
+            double x = 0, y = 0, z = 0;
+            int n = mesh.Positions.Length;
+            for (int i = 0; i < n; i++)
+            {
+                float3 p = mesh.Positions[i];
+                x += p.x;
+                y += p.y;
+                z += p.z;
+            }
+            return new float3((float)(x / n), (float)(y / n), (float)(z / n));
+        }
+    }
+}

@@ -1,0 +1,123 @@
+// Many meshes of one vertex layout in shared flat buffers: the pieces of a fracture.
+using System;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// A list of meshes sharing one <see cref="VertexLayout"/>, stored back to back in flat native lists so a
+    /// job can hold any number of meshes in a fixed set of containers. Each mesh is described by a
+    /// <see cref="MeshBatchEntry"/>; its indices are local to it. The owner disposes it.
+    /// </summary>
+    public struct MeshBatch : IDisposable
+    {
+        public VertexLayout Layout;
+        public NativeList<float3> Positions;
+        public NativeList<float> Attributes;
+        public NativeList<int> Indices;
+        public NativeList<SubMeshRange> SubMeshes;
+        public NativeList<MeshBatchEntry> Entries;
+
+        public MeshBatch(VertexLayout layout, int vertexCapacity, int indexCapacity, AllocatorManager.AllocatorHandle allocator)
+        {
+            Layout = layout;
+            Positions = new NativeList<float3>(math.max(1, vertexCapacity), allocator);
+            Attributes = new NativeList<float>(math.max(1, vertexCapacity * layout.Stride), allocator);
+            Indices = new NativeList<int>(math.max(1, indexCapacity), allocator);
+            SubMeshes = new NativeList<SubMeshRange>(8, allocator);
+            Entries = new NativeList<MeshBatchEntry>(8, allocator);
+        }
+
+        public bool IsCreated => Positions.IsCreated;
+        public int Count => Entries.Length;
+
+        /// <summary>Empties the batch and sets its layout; capacity is kept.</summary>
+        public void Clear(VertexLayout layout)
+        {
+            Layout = layout;
+            Positions.Clear();
+            Attributes.Clear();
+            Indices.Clear();
+            SubMeshes.Clear();
+            Entries.Clear();
+        }
+
+        /// <summary>Appends a copy of <paramref name="mesh"/>, which must have this batch's layout. Returns its index.</summary>
+        public unsafe int Add(in MeshBuffers mesh)
+        {
+            if (mesh.Layout != Layout)
+                throw new ArgumentException("The mesh's vertex layout differs from the batch's.");
+            var entry = new MeshBatchEntry
+            {
+                VertexStart = Positions.Length,
+                VertexCount = mesh.Positions.Length,
+                IndexStart = Indices.Length,
+                IndexCount = mesh.Indices.Length,
+                SubMeshStart = SubMeshes.Length,
+                SubMeshCount = mesh.SubMeshes.Length,
+            };
+            Append(ref Positions, mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.Positions.Length);
+            Append(ref Attributes, mesh.Attributes.GetUnsafeReadOnlyPtr(), mesh.Attributes.Length);
+            Append(ref Indices, mesh.Indices.GetUnsafeReadOnlyPtr(), mesh.Indices.Length);
+            Append(ref SubMeshes, mesh.SubMeshes.GetUnsafeReadOnlyPtr(), mesh.SubMeshes.Length);
+            Entries.Add(entry);
+            return Entries.Length - 1;
+        }
+
+        /// <summary>Appends mesh <paramref name="index"/> of <paramref name="other"/> (same layout). Returns its new index.</summary>
+        public unsafe int AddFrom(in MeshBatch other, int index)
+        {
+            if (other.Layout != Layout)
+                throw new ArgumentException("The batches' vertex layouts differ.");
+            MeshBatchEntry source = other.Entries[index];
+            var entry = new MeshBatchEntry
+            {
+                VertexStart = Positions.Length,
+                VertexCount = source.VertexCount,
+                IndexStart = Indices.Length,
+                IndexCount = source.IndexCount,
+                SubMeshStart = SubMeshes.Length,
+                SubMeshCount = source.SubMeshCount,
+            };
+            int stride = Layout.Stride;
+            Append(ref Positions, other.Positions.GetUnsafeReadOnlyPtr() + source.VertexStart, source.VertexCount);
+            Append(ref Attributes, other.Attributes.GetUnsafeReadOnlyPtr() + (long)source.VertexStart * stride, source.VertexCount * stride);
+            Append(ref Indices, other.Indices.GetUnsafeReadOnlyPtr() + source.IndexStart, source.IndexCount);
+            Append(ref SubMeshes, other.SubMeshes.GetUnsafeReadOnlyPtr() + source.SubMeshStart, source.SubMeshCount);
+            Entries.Add(entry);
+            return Entries.Length - 1;
+        }
+
+        /// <summary>Copies mesh <paramref name="index"/> into <paramref name="target"/>, replacing its contents.</summary>
+        public unsafe void CopyTo(int index, ref MeshBuffers target)
+        {
+            MeshBatchEntry e = Entries[index];
+            target.Clear(Layout);
+            int stride = Layout.Stride;
+            Append(ref target.Positions, Positions.GetUnsafeReadOnlyPtr() + e.VertexStart, e.VertexCount);
+            Append(ref target.Attributes, Attributes.GetUnsafeReadOnlyPtr() + (long)e.VertexStart * stride, e.VertexCount * stride);
+            Append(ref target.Indices, Indices.GetUnsafeReadOnlyPtr() + e.IndexStart, e.IndexCount);
+            Append(ref target.SubMeshes, SubMeshes.GetUnsafeReadOnlyPtr() + e.SubMeshStart, e.SubMeshCount);
+        }
+
+        static unsafe void Append<T>(ref NativeList<T> list, T* source, int count) where T : unmanaged
+        {
+            if (count <= 0)
+                return;
+            int start = list.Length;
+            list.ResizeUninitialized(start + count);
+            UnsafeUtility.MemCpy(list.GetUnsafePtr() + start, source, (long)count * UnsafeUtility.SizeOf<T>());
+        }
+
+        public void Dispose()
+        {
+            if (Positions.IsCreated) Positions.Dispose();
+            if (Attributes.IsCreated) Attributes.Dispose();
+            if (Indices.IsCreated) Indices.Dispose();
+            if (SubMeshes.IsCreated) SubMeshes.Dispose();
+            if (Entries.IsCreated) Entries.Dispose();
+        }
+    }
+}

@@ -1,0 +1,243 @@
+// A fracture in flight on the job system: the job graph, its buffers, and the result when it is done.
+using System;
+using Unity.Collections;
+using Unity.Jobs;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>
+    /// One fracture as a graph of jobs: a root job that checks and takes in the input, then for each
+    /// generation g one <see cref="FractureGenerationJob"/> per half of each slot of generation g - 1
+    /// (2^(g-1) jobs that run in parallel), then a chain of appends that gathers the last generation's slots
+    /// in order. Poll <see cref="IsCompleted"/> across frames; <see cref="Complete"/> waits (only if still
+    /// running) and returns the pieces. An operation can be scheduled again after <see cref="Complete"/>:
+    /// its buffers are kept, so a reused operation allocates no managed memory and, once warm, little native
+    /// memory. Main thread only. The input must stay alive and unchanged until the operation completes.
+    /// </summary>
+    public sealed class FractureOperation : IDisposable
+    {
+        const Allocator k_Allocator = Allocator.Persistent;
+
+        VertexLayout m_Layout;
+        FractureSlot[] m_Slots = new FractureSlot[0];
+        FractureWorkspace[] m_Workspaces = new FractureWorkspace[0];
+        JobHandle[] m_Handles = new JobHandle[0];
+        MeshBuffers m_RootWork;
+        IslandScratch m_RootIslands;
+        FractureResult m_Gathered;
+        NativeArray<int> m_Status;
+        JobHandle m_Handle;
+        bool m_Pending;
+        bool m_Disposed;
+
+        /// <summary>The handle of the whole fracture, to depend on or to complete.</summary>
+        public JobHandle Handle => m_Handle;
+
+        /// <summary>True when nothing is scheduled or every job has finished.</summary>
+        public bool IsCompleted => !m_Pending || m_Handle.IsCompleted;
+
+        /// <summary>Schedules the fracture of <paramref name="input"/> after <paramref name="dependsOn"/>.</summary>
+        public FractureOperation Schedule(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn = default)
+        {
+            Build(input, settings, dependsOn, true);
+            return this;
+        }
+
+        /// <summary>Runs the same jobs synchronously on the calling thread; the result is identical.</summary>
+        public FractureOperation Run(in MeshBuffers input, in FractureSettings settings)
+        {
+            Build(input, settings, default, false);
+            return this;
+        }
+
+        /// <summary>
+        /// Waits for the fracture (if it is still running) and returns its pieces in a result the caller owns
+        /// and disposes. With <see cref="Allocator.Persistent"/> the result's buffers are handed over without a
+        /// copy; another allocator gets a copy.
+        /// </summary>
+        public FractureResult Complete(AllocatorManager.AllocatorHandle allocator)
+        {
+            if (m_Disposed)
+                throw new ObjectDisposedException(nameof(FractureOperation));
+            if (!m_Gathered.IsCreated)
+                throw new InvalidOperationException("Nothing was scheduled, or the result was already taken.");
+            m_Handle.Complete();
+            m_Pending = false;
+            var status = (CutStatus)m_Status[0];
+            FractureResult result;
+            if (allocator.ToAllocator == Allocator.Persistent)
+            {
+                result = m_Gathered;
+                m_Gathered = default;
+            }
+            else
+            {
+                result = new FractureResult(m_Layout, allocator);
+                for (int i = 0; i < m_Gathered.Count; i++)
+                {
+                    result.Meshes.AddFrom(m_Gathered.Meshes, i);
+                    result.Pieces.Add(m_Gathered.Pieces[i]);
+                }
+            }
+            result.Status = status;
+            return result;
+        }
+
+        void Build(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn, bool schedule)
+        {
+            if (m_Disposed)
+                throw new ObjectDisposedException(nameof(FractureOperation));
+            if (m_Pending)
+                throw new InvalidOperationException("Complete the previous fracture before scheduling another.");
+            if (!input.IsCreated)
+                throw new ArgumentException("The input mesh buffers were not created.", nameof(input));
+
+            int generations = math.clamp(settings.Generations, 0, FractureSettings.MaxGenerations);
+            var clamped = settings;
+            clamped.Generations = generations;
+            clamped.MaxPieces = math.max(1, settings.MaxPieces);
+            m_Layout = input.Layout;
+            Prepare(generations);
+
+            var root = new FractureRootJob
+            {
+                Input = input,
+                Settings = clamped,
+                ComputeMass = generations == 0,
+                Output = m_Slots[0].Meshes,
+                OutputPieces = m_Slots[0].Pieces,
+                OutputBudget = m_Slots[0].Budget,
+                Status = m_Status,
+                Work = m_RootWork,
+                Islands = m_RootIslands,
+            };
+            m_Handles[0] = Go(root, dependsOn, schedule);
+
+            int interior = input.SubMeshes.Length;
+            for (int g = 1; g <= generations; g++)
+            {
+                int jobs = 1 << (g - 1);
+                for (int s = 0; s < jobs; s++)
+                {
+                    int parent = g == 1 ? 0 : SlotIndex(g - 1, s >> 1);
+                    int slot = SlotIndex(g, s);
+                    var job = new FractureGenerationJob
+                    {
+                        Parent = m_Slots[parent].Meshes,
+                        ParentPieces = m_Slots[parent].Pieces,
+                        ParentBudget = m_Slots[parent].Budget,
+                        Half = g == 1 ? -1 : (s & 1),
+                        Generation = g,
+                        ComputeMass = g == generations,
+                        InteriorSubMesh = interior,
+                        Settings = clamped,
+                        Output = m_Slots[slot].Meshes,
+                        OutputPieces = m_Slots[slot].Pieces,
+                        OutputBudget = m_Slots[slot].Budget,
+                        Work = m_Workspaces[WorkspaceIndex(g, s)],
+                    };
+                    m_Handles[slot] = Go(job, m_Handles[parent], schedule);
+                }
+            }
+
+            if (!m_Gathered.IsCreated)
+                m_Gathered = new FractureResult(m_Layout, k_Allocator);
+            int finalJobs = generations == 0 ? 1 : 1 << (generations - 1);
+            JobHandle previous = default;
+            for (int s = 0; s < finalJobs; s++)
+            {
+                int slot = generations == 0 ? 0 : SlotIndex(generations, s);
+                var append = new FractureAppendJob
+                {
+                    Source = m_Slots[slot].Meshes,
+                    SourcePieces = m_Slots[slot].Pieces,
+                    First = s == 0,
+                    Meshes = m_Gathered.Meshes,
+                    Pieces = m_Gathered.Pieces,
+                };
+                previous = schedule
+                    ? append.Schedule(JobHandle.CombineDependencies(previous, m_Handles[slot]))
+                    : Ran(append);
+            }
+            m_Handle = previous;
+            m_Pending = schedule;
+            if (schedule)
+                JobHandle.ScheduleBatchedJobs();
+        }
+
+        static JobHandle Go<T>(T job, JobHandle dependsOn, bool schedule) where T : struct, IJob
+        {
+            if (schedule)
+                return job.Schedule(dependsOn);
+            job.Run();
+            return default;
+        }
+
+        static JobHandle Ran(FractureAppendJob job)
+        {
+            job.Run();
+            return default;
+        }
+
+        // Slot 0 is the root; generation g's 2^(g-1) slots follow those of generation g - 1.
+        static int SlotIndex(int generation, int job) => (1 << (generation - 1)) + job;
+
+        // A job's first child inherits its workspace (it runs after it); the second takes a fresh one, so no
+        // two jobs that may run at once share one.
+        static int WorkspaceIndex(int generation, int job)
+        {
+            if (generation == 1)
+                return 0;
+            int parent = job >> 1;
+            return (job & 1) == 0 ? WorkspaceIndex(generation - 1, parent) : (1 << (generation - 2)) + parent;
+        }
+
+        void Prepare(int generations)
+        {
+            int slots = 1 << generations;
+            int workspaces = math.max(1, generations == 0 ? 1 : 1 << (generations - 1));
+            if (m_Slots.Length < slots)
+            {
+                var grown = new FractureSlot[slots];
+                Array.Copy(m_Slots, grown, m_Slots.Length);
+                for (int i = m_Slots.Length; i < slots; i++)
+                    grown[i] = new FractureSlot(m_Layout, k_Allocator);
+                m_Slots = grown;
+                m_Handles = new JobHandle[slots];
+            }
+            if (m_Workspaces.Length < workspaces)
+            {
+                var grown = new FractureWorkspace[workspaces];
+                Array.Copy(m_Workspaces, grown, m_Workspaces.Length);
+                for (int i = m_Workspaces.Length; i < workspaces; i++)
+                    grown[i] = new FractureWorkspace(m_Layout, k_Allocator);
+                m_Workspaces = grown;
+            }
+            if (!m_RootWork.IsCreated)
+                m_RootWork = new MeshBuffers(m_Layout, 64, 64, 4, k_Allocator);
+            if (!m_RootIslands.IsCreated)
+                m_RootIslands = new IslandScratch(k_Allocator);
+            if (!m_Status.IsCreated)
+                m_Status = new NativeArray<int>(1, k_Allocator);
+        }
+
+        /// <summary>Waits for any running jobs and frees every buffer (not a result already handed over).</summary>
+        public void Dispose()
+        {
+            if (m_Disposed)
+                return;
+            m_Handle.Complete();
+            m_Pending = false;
+            for (int i = 0; i < m_Slots.Length; i++)
+                m_Slots[i].Dispose();
+            for (int i = 0; i < m_Workspaces.Length; i++)
+                m_Workspaces[i].Dispose();
+            if (m_RootWork.IsCreated) m_RootWork.Dispose();
+            if (m_RootIslands.IsCreated) m_RootIslands.Dispose();
+            if (m_Gathered.IsCreated) m_Gathered.Dispose();
+            if (m_Status.IsCreated) m_Status.Dispose();
+            m_Disposed = true;
+        }
+    }
+}

@@ -1,0 +1,33 @@
+// Writes the meshes of a MeshBatch into writable MeshData, one mesh per job index.
+using RealtimeDestruction.Core;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Jobs;
+using Unity.Mathematics;
+using UnityEngine;
+
+namespace RealtimeDestruction
+{
+    /// <summary>
+    /// Entry i of <see cref="Batch"/> into <see cref="Meshes"/>[i] with <see cref="MeshBridge.WriteMeshData"/>, and its
+    /// bounds into <see cref="Bounds"/>[i]. Scheduled by <see cref="MeshBridge.CreateMeshes"/> over the entry count.
+    /// </summary>
+    struct MeshWriteJob : IJobParallelFor
+    {
+        [ReadOnly] public MeshBatch Batch;
+        public Mesh.MeshDataArray Meshes;
+        [WriteOnly] public NativeArray<Bounds> Bounds;
+
+        public unsafe void Execute(int index)
+        {
+            MeshBatchEntry entry = Batch.Entries[index];
+            int stride = Batch.Layout.Stride;
+            var positions = (float3*)Batch.Positions.GetUnsafeReadOnlyPtr() + entry.VertexStart;
+            var attributes = (float*)Batch.Attributes.GetUnsafeReadOnlyPtr() + (long)entry.VertexStart * stride;
+            var indices = (int*)Batch.Indices.GetUnsafeReadOnlyPtr() + entry.IndexStart;
+            var subMeshes = (SubMeshRange*)Batch.SubMeshes.GetUnsafeReadOnlyPtr() + entry.SubMeshStart;
+            Bounds[index] = MeshBridge.WriteMeshData(Batch.Layout, positions, attributes, entry.VertexCount, indices,
+                subMeshes, entry.SubMeshCount, Meshes[index]);
+        }
+    }
+}

@@ -1,0 +1,230 @@
+// Determinism, budgets, impact focus, islands and bad input of the recursive fracture.
+using NUnit.Framework;
+using RealtimeDestruction.Core;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Tests.Core.Fracture
+{
+    public class FractureBehaviourTests
+    {
+        static void AssertIdentical(in FractureResult a, in FractureResult b)
+        {
+            Assert.That(b.Count, Is.EqualTo(a.Count), "piece count");
+            Assert.That(b.Meshes.Positions.Length, Is.EqualTo(a.Meshes.Positions.Length), "vertex count");
+            Assert.That(b.Meshes.Indices.Length, Is.EqualTo(a.Meshes.Indices.Length), "index count");
+            for (int i = 0; i < a.Meshes.Positions.Length; i++)
+                Assert.That(math.asuint(b.Meshes.Positions[i]), Is.EqualTo(math.asuint(a.Meshes.Positions[i])), "position " + i);
+            for (int i = 0; i < a.Meshes.Indices.Length; i++)
+                Assert.That(b.Meshes.Indices[i], Is.EqualTo(a.Meshes.Indices[i]), "index " + i);
+            for (int i = 0; i < a.Count; i++)
+            {
+                Assert.That(b.Pieces[i].Id, Is.EqualTo(a.Pieces[i].Id));
+                Assert.That(b.Pieces[i].Mass.Mass, Is.EqualTo(a.Pieces[i].Mass.Mass));
+            }
+        }
+
+        [Test]
+        public void ScheduledAndRun_GiveTheSamePiecesBitForBit()
+        {
+            var sphere = UvSphereShape.Create(1f, 32, 16, Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(sphere, 5, 9u);
+            var run = RealtimeDestruction.Core.Fracture.Run(sphere, settings, Allocator.Persistent);
+            var operation = RealtimeDestruction.Core.Fracture.Schedule(sphere, settings);
+            var scheduled = operation.Complete(Allocator.Persistent);
+            try
+            {
+                AssertIdentical(run, scheduled);
+            }
+            finally
+            {
+                run.Dispose();
+                scheduled.Dispose();
+                operation.Dispose();
+                sphere.Dispose();
+            }
+        }
+
+        [Test]
+        public void SameSeed_SamePieces_OtherSeed_OtherPieces()
+        {
+            var box = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            var a = RealtimeDestruction.Core.Fracture.Run(box, FractureInvariantTests.SettingsFor(box, 4, 3u), Allocator.Persistent);
+            var b = RealtimeDestruction.Core.Fracture.Run(box, FractureInvariantTests.SettingsFor(box, 4, 3u), Allocator.Persistent);
+            var c = RealtimeDestruction.Core.Fracture.Run(box, FractureInvariantTests.SettingsFor(box, 4, 4u), Allocator.Persistent);
+            try
+            {
+                AssertIdentical(a, b);
+                bool differs = c.Meshes.Positions.Length != a.Meshes.Positions.Length;
+                for (int i = 0; !differs && i < a.Meshes.Positions.Length; i++)
+                    differs = !a.Meshes.Positions[i].Equals(c.Meshes.Positions[i]);
+                Assert.That(differs, Is.True, "another seed cuts elsewhere");
+            }
+            finally
+            {
+                a.Dispose();
+                b.Dispose();
+                c.Dispose();
+                box.Dispose();
+            }
+        }
+
+        [Test]
+        public void MaxPieces_IsNeverExceeded([Values(1, 3, 7, 20)] int maxPieces)
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(sphere, 6, 5u);
+            settings.MaxPieces = maxPieces;
+            var result = RealtimeDestruction.Core.Fracture.Run(sphere, settings, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Count, Is.LessThanOrEqualTo(maxPieces));
+                Assert.That(result.Count, Is.GreaterThanOrEqualTo(math.min(maxPieces, 2)));
+                FractureInvariantTests.CheckPieces(sphere, settings, result, "max " + maxPieces);
+            }
+            finally
+            {
+                result.Dispose();
+                sphere.Dispose();
+            }
+        }
+
+        [Test]
+        public void PiecesBelowTheMinimumSize_AreNotCutFurther()
+        {
+            var box = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(box, 6, 2u);
+            settings.MinPieceSize = 10f;
+            var result = RealtimeDestruction.Core.Fracture.Run(box, settings, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Count, Is.EqualTo(1), "the box is smaller than the minimum: left whole");
+                Assert.That(result.Pieces[0].Generation, Is.EqualTo(0));
+            }
+            finally
+            {
+                result.Dispose();
+                box.Dispose();
+            }
+        }
+
+        [Test]
+        public void ZeroGenerations_ReturnsTheInputWhole_WithMassProperties()
+        {
+            var box = BoxShape.Create(new float3(2f, 1f, 1f), Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(box, 0, 1u);
+            var result = RealtimeDestruction.Core.Fracture.Run(box, settings, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Count, Is.EqualTo(1));
+                Assert.That(result.Pieces[0].Mass.Volume, Is.EqualTo(2f).Within(1e-5f));
+                Assert.That(result.Pieces[0].Mass.Mass, Is.EqualTo(2f * settings.Density).Within(1e-2f));
+                Assert.That(result.Pieces[0].Parent, Is.EqualTo(-1));
+            }
+            finally
+            {
+                result.Dispose();
+                box.Dispose();
+            }
+        }
+
+        //   +--+      +--+     two boxes in one mesh: after any cut, every piece is one island
+        //   |  |      |  |
+        //   +--+      +--+
+        [Test]
+        public void DisjointParts_BecomeTheirOwnPieces()
+        {
+            var a = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            var b = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            MeshCombine.Translate(ref b, new float3(3f, 0f, 0f));
+            var both = MeshCombine.Merge(a, b, Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(both, 1, 1u);
+            var result = RealtimeDestruction.Core.Fracture.Run(both, settings, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Count, Is.GreaterThanOrEqualTo(2), "each box is its own piece, and cut pieces stay apart");
+                FractureInvariantTests.CheckPieces(both, settings, result, "two boxes");
+            }
+            finally
+            {
+                result.Dispose();
+                a.Dispose();
+                b.Dispose();
+                both.Dispose();
+            }
+        }
+
+        [Test]
+        public void DisjointParts_AreSplitEvenWithoutACut()
+        {
+            var a = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            var b = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            MeshCombine.Translate(ref b, new float3(3f, 0f, 0f));
+            var both = MeshCombine.Merge(a, b, Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(both, 0, 1u);
+            var result = RealtimeDestruction.Core.Fracture.Run(both, settings, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Count, Is.EqualTo(2));
+                FractureInvariantTests.CheckPieces(both, settings, result, "two boxes, no cut");
+            }
+            finally
+            {
+                result.Dispose();
+                a.Dispose();
+                b.Dispose();
+                both.Dispose();
+            }
+        }
+
+        [Test]
+        public void ImpactFocus_MakesPiecesSmallerNearTheImpact()
+        {
+            var box = BoxShape.Create(new float3(2f, 2f, 2f), Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(box, 5, 11u);
+            settings.ImpactPoint = new float3(1f, 1f, 1f);
+            settings.ImpactFocus = 1f;
+            var result = RealtimeDestruction.Core.Fracture.Run(box, settings, Allocator.Persistent);
+            try
+            {
+                // Mean volume of the pieces nearer the impact than the box centre, against the others.
+                double near = 0, far = 0;
+                int nearCount = 0, farCount = 0;
+                for (int i = 0; i < result.Count; i++)
+                {
+                    var mass = result.Pieces[i].Mass;
+                    if (math.distance(mass.CenterOfMass, settings.ImpactPoint) < math.length(settings.ImpactPoint))
+                    { near += mass.Volume; nearCount++; }
+                    else
+                    { far += mass.Volume; farCount++; }
+                }
+                Assert.That(nearCount, Is.GreaterThan(0));
+                Assert.That(farCount, Is.GreaterThan(0));
+                Assert.That(near / nearCount, Is.LessThan(far / farCount), "smaller pieces near the impact");
+            }
+            finally
+            {
+                result.Dispose();
+                box.Dispose();
+            }
+        }
+
+        [Test]
+        public void InvalidInput_GivesAnErrorStatusAndNoPieces()
+        {
+            var box = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            box.Positions[2] = new float3(float.NaN);
+            var result = RealtimeDestruction.Core.Fracture.Run(box, FractureSettings.Default, Allocator.Persistent);
+            try
+            {
+                Assert.That(result.Status, Is.EqualTo(CutStatus.NonFinitePosition));
+                Assert.That(result.Count, Is.EqualTo(0));
+            }
+            finally
+            {
+                result.Dispose();
+                box.Dispose();
+            }
+        }
+    }
+}

@@ -1,0 +1,132 @@
+// Whole fractures of closed meshes: every piece closed, inside the input's bounds, volumes adding up.
+using NUnit.Framework;
+using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Core.Fixtures;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Tests.Core.Fracture
+{
+    public class FractureInvariantTests
+    {
+        internal static FractureSettings SettingsFor(in MeshBuffers mesh, int generations, uint seed)
+        {
+            var bounds = MeshStats.Bounds(mesh);
+            var settings = FractureSettings.Default;
+            settings.Generations = generations;
+            settings.Seed = seed;
+            settings.ImpactPoint = new float3(bounds.Center.x, bounds.Max.y, bounds.Center.z);
+            settings.ImpactDirection = new float3(0f, -1f, 0f);
+            settings.Density = 2500f;
+            return settings;
+        }
+
+        /// <summary>Every piece closed and oriented, one component, inside the input's bounds; the volumes and
+        /// masses add up to the input's.</summary>
+        internal static void CheckPieces(in MeshBuffers input, in FractureSettings settings, in FractureResult result, string context)
+        {
+            Assert.That(result.Status, Is.EqualTo(CutStatus.Cut), context);
+            Assert.That(result.Count, Is.GreaterThan(0), context);
+            Assert.That(result.Count, Is.LessThanOrEqualTo(settings.MaxPieces), context + ": piece budget");
+            double volume = MeshStats.SignedVolume(input);
+            var bounds = MeshStats.Bounds(input);
+            float slack = 1e-4f * math.length(bounds.Max - bounds.Min);
+            double sumVolume = 0, sumMass = 0;
+            var piece = new MeshBuffers(input.Layout, 64, 64, 4, Allocator.Persistent);
+            try
+            {
+                for (int i = 0; i < result.Count; i++)
+                {
+                    result.Meshes.CopyTo(i, ref piece);
+                    Assert.That(piece.SubMeshCount, Is.EqualTo(input.SubMeshCount + 1), context + ": piece " + i + " submeshes");
+                    // Exactly closed: every edge shared by two triangles with bit-identical positions (no weld
+                    // tolerance at all, so no crack of any size hides).
+                    float weld = 0f;
+                    var edges = MeshStats.AnalyzeEdges(piece, weld, Allocator.Temp);
+                    Assert.That(edges.IsClosedAndOriented, Is.True, context + ": piece " + i + " closed (boundary " + edges.BoundaryEdges + ", non-manifold " + edges.NonManifoldEdges + ")");
+                    Assert.That(edges.Components, Is.EqualTo(1), context + ": piece " + i + " is one island");
+                    var pieceBounds = MeshStats.Bounds(piece);
+                    Assert.That(bounds.Contains(pieceBounds, slack), Is.True, context + ": piece " + i + " inside the input's bounds");
+                    double v = MeshStats.SignedVolume(piece);
+                    Assert.That(v, Is.GreaterThan(0.0), context + ": piece " + i + " volume");
+                    sumVolume += v;
+                    var info = result.Pieces[i];
+                    Assert.That(info.Mass.IsFallback, Is.False, context + ": piece " + i + " exact mass");
+                    Assert.That(info.Mass.Volume, Is.EqualTo(v).Within(1e-5 * System.Math.Abs(volume) + 1e-9), context + ": piece " + i + " mass volume");
+                    sumMass += info.Mass.Mass;
+                }
+            }
+            finally
+            {
+                piece.Dispose();
+            }
+            Assert.That(sumVolume, Is.EqualTo(volume).Within(1e-5 * System.Math.Abs(volume)), context + ": volumes add up");
+            Assert.That(sumMass, Is.EqualTo(volume * settings.Density).Within(1e-4 * System.Math.Abs(volume) * settings.Density), context + ": masses add up");
+        }
+
+        [Test]
+        public void RealClosedMeshes_Seeds1To20_Generations1To6_PiecesClosedAndVolumeConserved(
+            [Values("spot.obj", "cow.obj", "fandisk.obj", "rocker-arm.obj")] string file)
+        {
+            var mesh = TestMeshes.Load(file, Allocator.Persistent);
+            var operation = new FractureOperation();
+            try
+            {
+                for (uint seed = 1; seed <= 20; seed++)
+                {
+                    int generations = 1 + (int)(seed - 1) % 6;
+                    var settings = SettingsFor(mesh, generations, seed);
+                    operation.Run(mesh, settings);
+                    var result = operation.Complete(Allocator.Persistent);
+                    try
+                    {
+                        CheckPieces(mesh, settings, result, file + " seed " + seed + " generations " + generations);
+                    }
+                    finally
+                    {
+                        result.Dispose();
+                    }
+                }
+            }
+            finally
+            {
+                operation.Dispose();
+                mesh.Dispose();
+            }
+        }
+
+        [Test]
+        public void ProceduralShapes_EveryGeneration_PiecesClosedAndVolumeConserved([Values(1, 2, 3, 4, 5, 6)] int generations)
+        {
+            var shapes = new[]
+            {
+                BoxShape.Create(new float3(1f, 0.5f, 2f), Allocator.Persistent),
+                TorusShape.Create(1f, 0.3f, 32, 16, Allocator.Persistent),
+                BoxWithHoleShape.Create(new float3(2f, 1f, 1.5f), new float2(1f, 0.5f), Allocator.Persistent),
+                UvSphereShape.Create(1f, 24, 12, Allocator.Persistent),
+            };
+            try
+            {
+                for (int s = 0; s < shapes.Length; s++)
+                for (uint seed = 1; seed <= 3; seed++)
+                {
+                    var settings = SettingsFor(shapes[s], generations, seed);
+                    var result = RealtimeDestruction.Core.Fracture.Run(shapes[s], settings, Allocator.Persistent);
+                    try
+                    {
+                        CheckPieces(shapes[s], settings, result, "shape " + s + " seed " + seed);
+                    }
+                    finally
+                    {
+                        result.Dispose();
+                    }
+                }
+            }
+            finally
+            {
+                foreach (var shape in shapes)
+                    shape.Dispose();
+            }
+        }
+    }
+}
