@@ -204,7 +204,7 @@ namespace RealtimeDestruction
             if (generations <= 0)
                 return;
             ContactPoint contact = collision.GetContact(0);
-            Vector3 center = TryGetComponent(out Renderer renderer) ? renderer.bounds.center : transform.position;
+            Vector3 center = TryGetComponent(out Renderer bodyRenderer) ? bodyRenderer.bounds.center : transform.position;
             Vector3 direction = (Vector3)ImpactEvaluation.IntoObject(contact.normal, contact.point, center);
             Begin(contact.point, direction, impact.RelativeSpeed, generations, false, out _);
         }

@@ -98,7 +98,9 @@ namespace UnityStandIns
                 Alignment = alignment,
                 Allocator = allocator,
                 ThreadId = Thread.CurrentThread.ManagedThreadId,
-                Stack = s_CaptureStackTraces ? new StackTrace(framesToSkip + 1, true) : null,
+                // Only this frame is skipped: in an optimised build the JIT inlines the allocating frames, so
+                // skipping a fixed count of them would cut into the caller's frames too.
+                Stack = s_CaptureStackTraces ? new StackTrace(1, true) : null,
             };
             lock (s_Live)
             {
