@@ -51,6 +51,7 @@ namespace RealtimeDestruction.Core
         bool m_HasMidEdges;
         float3 m_MidMin;
         float3 m_MidMax;
+        float m_MidMaxDistance;
         int m_MidSplits;
 
         /// <summary>The mesh size the tolerance is relative to (valid once <see cref="Run"/> has classified).</summary>
@@ -247,6 +248,7 @@ namespace RealtimeDestruction.Core
             m_HasMidEdges = false;
             m_MidMin = new float3(float.PositiveInfinity);
             m_MidMax = new float3(float.NegativeInfinity);
+            m_MidMaxDistance = 0f;
 
             for (int t = 0; t < triangleCount; t++)
             {
@@ -299,6 +301,7 @@ namespace RealtimeDestruction.Core
                 m_S.MidEdges.GetOrAdd(EdgeMap.PairKey(ku, kw), 1, out _);
                 m_MidMin = math.min(m_MidMin, math.min(pu, pw));
                 m_MidMax = math.max(m_MidMax, math.max(pu, pw));
+                m_MidMaxDistance = math.max(m_MidMaxDistance, math.max(math.abs(m_Dist[u]), math.abs(m_Dist[w])));
                 m_HasMidEdges = true;
             }
         }
@@ -490,7 +493,7 @@ namespace RealtimeDestruction.Core
 
         void EmitWhole(int side, int a, int b, int c)
         {
-            if (m_HasMidEdges)
+            if (m_HasMidEdges && HasTwoMidEndpoints(a, b, c))
             {
                 int mab = MidIfSplit(side, a, b), mbc = MidIfSplit(side, b, c), mca = MidIfSplit(side, c, a);
                 if (mab >= 0 || mbc >= 0 || mca >= 0)
@@ -616,10 +619,20 @@ namespace RealtimeDestruction.Core
             int k = keys[v];
             if (k != k_Unknown)
                 return k;
+            // Endpoints of midpoint edges belong to crossing triangles, so they lie in a thin slab around the
+            // plane and in the box of those triangles: most vertices are ruled out without a lookup.
             float3 p = m_P[v];
-            k = math.all(p >= m_MidMin) && math.all(p <= m_MidMax) ? m_S.MidEndpoints.Find(p) : -1;
+            k = math.abs(m_Dist[v]) <= m_MidMaxDistance && math.all(p >= m_MidMin) && math.all(p <= m_MidMax)
+                ? m_S.MidEndpoints.Find(p) : -1;
             keys[v] = k;
             return k;
+        }
+
+        // A triangle can only touch a midpoint edge with two of its corners on midpoint edge endpoints.
+        bool HasTwoMidEndpoints(int a, int b, int c)
+        {
+            int count = (MidKey(a) >= 0 ? 1 : 0) + (MidKey(b) >= 0 ? 1 : 0) + (MidKey(c) >= 0 ? 1 : 0);
+            return count >= 2;
         }
 
         int MidIfSplit(int side, int u, int w)
