@@ -1,5 +1,6 @@
 // Bounds and mass properties of the pieces of a batch.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -16,16 +17,30 @@ namespace RealtimeDestruction.Core
             return bounds;
         }
 
-        /// <summary>Mass properties of every piece at <paramref name="density"/>, by the divergence theorem
-        /// (the calculator's box fallback, flagged, for a piece that is not closed).</summary>
-        public static void ComputeAll(ref MeshBatch batch, ref NativeList<FracturePiece> pieces, float density, ref MeshBuffers work)
+        /// <summary>
+        /// Mass properties of every piece at <paramref name="density"/>. The pieces of a closed input are
+        /// exactly closed (the cut keeps shared positions bit-identical), so they are integrated directly by
+        /// the divergence theorem; the pieces of an open input cannot be, and get the calculator's flagged
+        /// box fallback. Either way no per-piece edge analysis is needed. A closed piece whose integral is
+        /// not positive and finite also falls back.
+        /// </summary>
+        public static unsafe void ComputeAll(in MeshBatch batch, ref NativeList<FracturePiece> pieces, float density, bool inputClosed)
         {
+            float3* positions = batch.Positions.GetUnsafeReadOnlyPtr();
+            int* indices = batch.Indices.GetUnsafeReadOnlyPtr();
             for (int i = 0; i < batch.Count; i++)
             {
-                batch.CopyTo(i, ref work);
+                MeshBatchEntry e = batch.Entries[i];
                 FracturePiece piece = pieces[i];
-                // The pieces of a closed input are exactly closed (bit-identical shared positions), so no weld.
-                piece.Mass = MassPropertiesCalculator.Compute(work, density, 0f, Allocator.Temp);
+                MassProperties mass = default;
+                bool exact = false;
+                if (inputClosed)
+                {
+                    mass = MassPropertiesCalculator.FromSurface(positions + e.VertexStart, e.VertexCount, indices + e.IndexStart,
+                        e.IndexCount, density);
+                    exact = mass.Volume > 0f && math.all(math.isfinite(mass.CenterOfMass)) && math.isfinite(mass.Mass);
+                }
+                piece.Mass = exact ? mass : MassPropertiesCalculator.FromBox(piece.Bounds, density);
                 pieces[i] = piece;
             }
         }

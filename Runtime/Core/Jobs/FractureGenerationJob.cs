@@ -22,6 +22,7 @@ namespace RealtimeDestruction.Core
         public int Half;
         public int Generation;
         public bool ComputeMass;
+        [ReadOnly] public NativeArray<int> InputClosed;
         public int InteriorSubMesh;
         public FractureSettings Settings;
 
@@ -56,7 +57,7 @@ namespace RealtimeDestruction.Core
                     PassOn(k, piece);
             }
             if (ComputeMass)
-                FractureMass.ComputeAll(ref Output, ref OutputPieces, Settings.Density, ref Work.Piece);
+                FractureMass.ComputeAll(Output, ref OutputPieces, Settings.Density, InputClosed[0] != 0);
         }
 
         void PassOn(int k, FracturePiece piece)

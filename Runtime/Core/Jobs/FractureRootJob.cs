@@ -16,6 +16,8 @@ namespace RealtimeDestruction.Core
         [ReadOnly] public MeshBuffers Input;
         public FractureSettings Settings;
         public bool ComputeMass;
+        /// <summary>Written: 1 when the input is closed and consistently oriented (exact positions).</summary>
+        public NativeArray<int> InputClosed;
         public MeshBatch Output;
         public NativeList<FracturePiece> OutputPieces;
         public NativeArray<int> OutputBudget;
@@ -30,6 +32,7 @@ namespace RealtimeDestruction.Core
             OutputBudget[0] = Settings.MaxPieces;
             CutStatus status = MeshValidation.Validate(Input, -1);
             Status[0] = (int)status;
+            InputClosed[0] = 0;
             if (status != CutStatus.Cut)
                 return;
             // The input with an empty interior submesh, then split into its parts.
@@ -39,6 +42,7 @@ namespace RealtimeDestruction.Core
             Work.Indices.AddRange(Input.Indices.AsArray());
             Work.SubMeshes.AddRange(Input.SubMeshes.AsArray());
             Work.CloseSubMesh();
+            InputClosed[0] = MeshStats.AnalyzeEdges(Work, 0f, Allocator.Temp).IsClosedAndOriented ? 1 : 0;
             int parts = IslandSplitter.Split(Work, ref Output, ref Islands);
             for (int p = 0; p < parts; p++)
             {
@@ -51,7 +55,7 @@ namespace RealtimeDestruction.Core
                 });
             }
             if (ComputeMass)
-                FractureMass.ComputeAll(ref Output, ref OutputPieces, Settings.Density, ref Work);
+                FractureMass.ComputeAll(Output, ref OutputPieces, Settings.Density, InputClosed[0] != 0);
         }
     }
 }

@@ -27,6 +27,7 @@ namespace RealtimeDestruction.Core
         IslandScratch m_RootIslands;
         FractureResult m_Gathered;
         NativeArray<int> m_Status;
+        NativeArray<int> m_InputClosed;
         JobHandle m_Handle;
         bool m_Pending;
         bool m_Disposed;
@@ -109,6 +110,7 @@ namespace RealtimeDestruction.Core
                 OutputPieces = m_Slots[0].Pieces,
                 OutputBudget = m_Slots[0].Budget,
                 Status = m_Status,
+                InputClosed = m_InputClosed,
                 Work = m_RootWork,
                 Islands = m_RootIslands,
             };
@@ -130,6 +132,7 @@ namespace RealtimeDestruction.Core
                         Half = g == 1 ? -1 : (s & 1),
                         Generation = g,
                         ComputeMass = g == generations,
+                        InputClosed = m_InputClosed,
                         InteriorSubMesh = interior,
                         Settings = clamped,
                         Output = m_Slots[slot].Meshes,
@@ -220,6 +223,8 @@ namespace RealtimeDestruction.Core
                 m_RootIslands = new IslandScratch(k_Allocator);
             if (!m_Status.IsCreated)
                 m_Status = new NativeArray<int>(1, k_Allocator);
+            if (!m_InputClosed.IsCreated)
+                m_InputClosed = new NativeArray<int>(1, k_Allocator);
         }
 
         /// <summary>Waits for any running jobs and frees every buffer (not a result already handed over).</summary>
@@ -237,6 +242,7 @@ namespace RealtimeDestruction.Core
             if (m_RootIslands.IsCreated) m_RootIslands.Dispose();
             if (m_Gathered.IsCreated) m_Gathered.Dispose();
             if (m_Status.IsCreated) m_Status.Dispose();
+            if (m_InputClosed.IsCreated) m_InputClosed.Dispose();
             m_Disposed = true;
         }
     }
