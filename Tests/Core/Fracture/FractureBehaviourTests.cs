@@ -131,48 +131,34 @@ namespace RealtimeDestruction.Tests.Core.Fracture
         //   +--+      +--+     two boxes in one mesh: after any cut, every piece is one island
         //   |  |      |  |
         //   +--+      +--+
-        [Test]
-        public void DisjointParts_BecomeTheirOwnPieces()
+        static MeshBuffers TwoBoxes()
         {
             var a = BoxShape.Create(new float3(1f), Allocator.Persistent);
             var b = BoxShape.Create(new float3(1f), Allocator.Persistent);
             MeshCombine.Translate(ref b, new float3(3f, 0f, 0f));
             var both = MeshCombine.Merge(a, b, Allocator.Persistent);
-            var settings = FractureInvariantTests.SettingsFor(both, 1, 1u);
-            var result = RealtimeDestruction.Core.Fracture.Run(both, settings, Allocator.Persistent);
-            try
-            {
-                Assert.That(result.Count, Is.GreaterThanOrEqualTo(2), "each box is its own piece, and cut pieces stay apart");
-                FractureInvariantTests.CheckPieces(both, settings, result, "two boxes");
-            }
-            finally
-            {
-                result.Dispose();
-                a.Dispose();
-                b.Dispose();
-                both.Dispose();
-            }
+            a.Dispose();
+            b.Dispose();
+            return both;
         }
 
-        [Test]
-        public void DisjointParts_AreSplitEvenWithoutACut()
+        [TestCase(0, 2, 2)]
+        [TestCase(1, 2, 4)]
+        [TestCase(3, 4, 16)]
+        public void DisjointParts_BecomeTheirOwnPieces(int generations, int atLeast, int atMost)
         {
-            var a = BoxShape.Create(new float3(1f), Allocator.Persistent);
-            var b = BoxShape.Create(new float3(1f), Allocator.Persistent);
-            MeshCombine.Translate(ref b, new float3(3f, 0f, 0f));
-            var both = MeshCombine.Merge(a, b, Allocator.Persistent);
-            var settings = FractureInvariantTests.SettingsFor(both, 0, 1u);
+            var both = TwoBoxes();
+            var settings = FractureInvariantTests.SettingsFor(both, generations, 1u);
             var result = RealtimeDestruction.Core.Fracture.Run(both, settings, Allocator.Persistent);
             try
             {
-                Assert.That(result.Count, Is.EqualTo(2));
-                FractureInvariantTests.CheckPieces(both, settings, result, "two boxes, no cut");
+                // Each box is its own piece from the start (islands of the input), and every piece one island.
+                Assert.That(result.Count, Is.InRange(atLeast, atMost));
+                FractureInvariantTests.CheckPieces(both, settings, result, "two boxes, generations " + generations);
             }
             finally
             {
                 result.Dispose();
-                a.Dispose();
-                b.Dispose();
                 both.Dispose();
             }
         }
