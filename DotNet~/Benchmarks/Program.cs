@@ -1,6 +1,7 @@
 // Runs the benchmarks in-process, on one core by default, so the figures are the kernel's alone.
 using System;
 using BenchmarkDotNet.Configs;
+using BenchmarkDotNet.Exporters.Json;
 using BenchmarkDotNet.Jobs;
 using BenchmarkDotNet.Running;
 using BenchmarkDotNet.Toolchains.InProcess.Emit;
@@ -18,7 +19,9 @@ namespace RealtimeDestruction.Benchmarks
             var job = baseJob.WithToolchain(InProcessEmitToolchain.Instance);
             if (Environment.GetEnvironmentVariable("BENCH_ALL_CORES") != "1")
                 job = job.WithAffinity((IntPtr)1);
-            var config = DefaultConfig.Instance.AddJob(job.AsDefault());
+            // Besides the default CSV, Markdown and HTML reports, the full JSON one (exact means in ns and
+            // allocated bytes), which DotNet~/BenchmarkReport reads for the ladder's table and plot.
+            var config = DefaultConfig.Instance.AddJob(job.AsDefault()).AddExporter(JsonExporter.Full);
             BenchmarkSwitcher.FromAssembly(typeof(Program).Assembly).Run(args, config);
             return 0;
         }
