@@ -21,6 +21,7 @@ namespace RealtimeDestruction.Core
         internal NativeList<int> VertexMidKey;
         // Per input triangle.
         internal NativeList<byte> TriangleClass;
+        internal NativeList<int> Special;
         // Cut points: one per input edge that crosses the plane.
         internal EdgeMap CutEdges;
         internal NativeList<float3> CutPosition;
@@ -56,6 +57,7 @@ namespace RealtimeDestruction.Core
             VertexCapPoint = new NativeList<int>(64, allocator);
             VertexMidKey = new NativeList<int>(64, allocator);
             TriangleClass = new NativeList<byte>(64, allocator);
+            Special = new NativeList<int>(64, allocator);
             CutEdges = new EdgeMap(64, allocator);
             CutPosition = new NativeList<float3>(64, allocator);
             CutAttributes = new NativeList<float>(64, allocator);
@@ -92,6 +94,7 @@ namespace RealtimeDestruction.Core
             VertexCapPoint.Dispose();
             VertexMidKey.Dispose();
             TriangleClass.Dispose();
+            Special.Dispose();
             CutEdges.Dispose();
             CutPosition.Dispose();
             CutAttributes.Dispose();

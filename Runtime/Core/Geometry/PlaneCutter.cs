@@ -52,6 +52,7 @@ namespace RealtimeDestruction.Core
         float3 m_MidMin;
         float3 m_MidMax;
         float m_MidMaxDistance;
+        int* m_MidKeys;
         int m_MidSplits;
 
         /// <summary>The mesh size the tolerance is relative to (valid once <see cref="Run"/> has classified).</summary>
@@ -173,6 +174,7 @@ namespace RealtimeDestruction.Core
         {
             m_S.TriangleClass.ResizeUninitialized(triangleCount);
             m_Class = m_S.TriangleClass.GetUnsafePtr();
+            m_S.Special.Clear();
             int straddles = 0;
             positives = 0;
             negatives = 0;
@@ -203,6 +205,10 @@ namespace RealtimeDestruction.Core
                     // In the plane: to the side the face looks away from, so it closes that side's piece.
                     cls = math.dot(math.cross(pb - pa, pc - pa), m_Normal) > 0f ? k_Negative : k_Positive;
                 m_Class[t] = cls;
+                // Pass 2 only needs the crossing triangles and the whole negative ones with an edge on the
+                // plane; listing them here spares it a sweep over every triangle.
+                if (cls == k_Straddle || (cls == k_Negative && (sa == 0 ? 1 : 0) + (sb == 0 ? 1 : 0) + (sc == 0 ? 1 : 0) >= 2))
+                    m_S.Special.Add(t);
                 if (cls == k_Straddle) straddles++;
                 else if (cls == k_Positive) positives++;
                 else negatives++;
@@ -250,8 +256,11 @@ namespace RealtimeDestruction.Core
             m_MidMax = new float3(float.NegativeInfinity);
             m_MidMaxDistance = 0f;
 
-            for (int t = 0; t < triangleCount; t++)
+            int specials = m_S.Special.Length;
+            int* special = m_S.Special.GetUnsafePtr();
+            for (int i = 0; i < specials; i++)
             {
+                int t = special[i];
                 byte cls = m_Class[t];
                 int a = m_I[3 * t], b = m_I[3 * t + 1], c = m_I[3 * t + 2];
                 if (cls == k_Straddle)
@@ -447,6 +456,7 @@ namespace RealtimeDestruction.Core
             {
                 m_S.VertexMidKey.ResizeUninitialized(n);
                 int* keys = m_S.VertexMidKey.GetUnsafePtr();
+                m_MidKeys = keys;
                 for (int i = 0; i < n; i++)
                     keys[i] = k_Unknown;
             }
@@ -615,7 +625,7 @@ namespace RealtimeDestruction.Core
 
         int MidKey(int v)
         {
-            int* keys = m_S.VertexMidKey.GetUnsafePtr();
+            int* keys = m_MidKeys;
             int k = keys[v];
             if (k != k_Unknown)
                 return k;
