@@ -18,6 +18,9 @@ namespace RealtimeDestruction.Core
 
         NativeList<ulong> m_Keys;
         NativeList<int> m_Values;
+        // Where Grow keeps the old table while it rehashes: kept, so growing allocates nothing once warm.
+        NativeList<ulong> m_SpareKeys;
+        NativeList<int> m_SpareValues;
         int m_Mask;
         int m_Count;
 
@@ -25,6 +28,8 @@ namespace RealtimeDestruction.Core
         {
             m_Keys = new NativeList<ulong>(16, allocator);
             m_Values = new NativeList<int>(16, allocator);
+            m_SpareKeys = new NativeList<ulong>(16, allocator);
+            m_SpareValues = new NativeList<int>(16, allocator);
             m_Mask = 0;
             m_Count = 0;
             Reset(expectedCount);
@@ -138,12 +143,12 @@ namespace RealtimeDestruction.Core
         void Grow()
         {
             int oldCapacity = m_Mask + 1;
-            var oldKeys = new NativeList<ulong>(oldCapacity, Allocator.Temp);
-            var oldValues = new NativeList<int>(oldCapacity, Allocator.Temp);
-            oldKeys.ResizeUninitialized(oldCapacity);
-            oldValues.ResizeUninitialized(oldCapacity);
-            UnsafeUtility.MemCpy(oldKeys.GetUnsafePtr(), m_Keys.GetUnsafePtr(), (long)oldCapacity * sizeof(ulong));
-            UnsafeUtility.MemCpy(oldValues.GetUnsafePtr(), m_Values.GetUnsafePtr(), (long)oldCapacity * sizeof(int));
+            m_SpareKeys.ResizeUninitialized(oldCapacity);
+            m_SpareValues.ResizeUninitialized(oldCapacity);
+            ulong* oldKeys = m_SpareKeys.GetUnsafePtr();
+            int* oldValues = m_SpareValues.GetUnsafePtr();
+            UnsafeUtility.MemCpy(oldKeys, m_Keys.GetUnsafePtr(), (long)oldCapacity * sizeof(ulong));
+            UnsafeUtility.MemCpy(oldValues, m_Values.GetUnsafePtr(), (long)oldCapacity * sizeof(int));
             Reset(oldCapacity * 2);
             ulong* keys = m_Keys.GetUnsafePtr();
             int* values = m_Values.GetUnsafePtr();
@@ -159,14 +164,14 @@ namespace RealtimeDestruction.Core
                 values[slot] = oldValues[i];
                 m_Count++;
             }
-            oldKeys.Dispose();
-            oldValues.Dispose();
         }
 
         public void Dispose()
         {
             if (m_Keys.IsCreated) m_Keys.Dispose();
             if (m_Values.IsCreated) m_Values.Dispose();
+            if (m_SpareKeys.IsCreated) m_SpareKeys.Dispose();
+            if (m_SpareValues.IsCreated) m_SpareValues.Dispose();
         }
     }
 }
