@@ -10,19 +10,19 @@ namespace RealtimeDestruction.Core
     {
         public CutScratch Cut;
         public IslandScratch Islands;
+        public IslandScratch PositiveIslands;
         public MeshBuffers Piece;
         public MeshBuffers Positive;
         public MeshBuffers Negative;
-        public MeshBatch Parts;
 
         public FractureWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Cut = new CutScratch(allocator);
             Islands = new IslandScratch(allocator);
+            PositiveIslands = new IslandScratch(allocator);
             Piece = new MeshBuffers(layout, 64, 64, 4, allocator);
             Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
             Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
-            Parts = new MeshBatch(layout, 64, 64, allocator);
         }
 
         public bool IsCreated => Piece.IsCreated;
@@ -31,10 +31,10 @@ namespace RealtimeDestruction.Core
         {
             Cut.Dispose();
             Islands.Dispose();
+            PositiveIslands.Dispose();
             Piece.Dispose();
             Positive.Dispose();
             Negative.Dispose();
-            Parts.Dispose();
         }
     }
 }

@@ -21,7 +21,8 @@ namespace RealtimeDestruction.Core
     /// after what it already holds. Every part has the input's submesh count, in the same order (a submesh with no
     /// triangle in that part is empty), keeps its triangles' order and winding within each submesh, and holds only
     /// the vertices its triangles use, in their input order, re-indexed from 0, with positions and attributes copied
-    /// bit for bit. A mesh of one part is appended as it is (a copy, unused vertices included).</item>
+    /// bit for bit. A mesh of one part is appended as it is (a copy, unused vertices included). Extra submeshes,
+    /// when asked for, follow the mesh's own, empty, starting at the part's index count.</item>
     /// <item>Input: a mesh with no triangle gives no part. Any other mesh must pass
     /// <see cref="MeshValidation.Validate"/> (created, finite positions, indices in range, submeshes tiling the index
     /// list); otherwise an <see cref="ArgumentException"/> is thrown before anything is appended.</item>
@@ -49,18 +50,57 @@ namespace RealtimeDestruction.Core
         /// </summary>
         public static int Split(in MeshBuffers mesh, ref MeshBatch output, ref IslandScratch scratch)
         {
+            return Split(mesh, ref output, ref scratch, 0);
+        }
+
+        /// <summary>
+        /// <see cref="Split(in MeshBuffers, ref MeshBatch, ref IslandScratch)"/>, with
+        /// <paramref name="extraSubMeshes"/> empty submeshes appended to every part after the mesh's own (a
+        /// fracture's root gives each piece its empty interior submesh this way, without copying the input first).
+        /// </summary>
+        public static int Split(in MeshBuffers mesh, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
+        {
+            CheckOutput(mesh, output, extraSubMeshes);
+            if (!CheckInput(mesh, ref scratch))
+                return 0;
+            int parts = Label(mesh, ref scratch);
+            Append(mesh, parts, ref output, ref scratch, extraSubMeshes);
+            return parts;
+        }
+
+        /// <summary>
+        /// Appends the <paramref name="parts"/> parts that the last <see cref="Count"/> call found in the same,
+        /// unchanged <paramref name="mesh"/> with the same <paramref name="scratch"/>: a caller that must know the
+        /// count before it commits (a piece budget) labels once instead of twice.
+        /// </summary>
+        internal static void AppendCounted(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch)
+        {
+            CheckOutput(mesh, output, 0);
+            Append(mesh, parts, ref output, ref scratch, 0);
+        }
+
+        static void CheckOutput(in MeshBuffers mesh, in MeshBatch output, int extraSubMeshes)
+        {
             if (!output.IsCreated)
                 throw new ArgumentException("IslandSplitter.Split: the output batch is not created");
             if (mesh.IsCreated && mesh.Layout != output.Layout)
                 throw new ArgumentException("IslandSplitter.Split: the mesh's vertex layout differs from the output batch's");
-            if (!CheckInput(mesh, ref scratch))
-                return 0;
-            int parts = Label(mesh, ref scratch);
+            if (extraSubMeshes < 0)
+                throw new ArgumentException("IslandSplitter.Split: the extra submesh count is negative");
+        }
+
+        static void Append(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
+        {
             if (parts == 1)
+            {
                 output.Add(mesh);
+                if (extraSubMeshes > 0)
+                    output.AppendEmptySubMeshes(output.Count - 1, extraSubMeshes);
+            }
             else if (parts > 1)
-                WriteParts(mesh, parts, ref output, ref scratch);
-            return parts;
+            {
+                WriteParts(mesh, parts, ref output, ref scratch, extraSubMeshes);
+            }
         }
 
         // True when there are triangles to label; throws on invalid input.
@@ -217,7 +257,7 @@ namespace RealtimeDestruction.Core
             return parts;
         }
 
-        static void WriteParts(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch)
+        static void WriteParts(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
         {
             int vertexCount = mesh.VertexCount;
             int subMeshCount = mesh.SubMeshCount;
@@ -262,8 +302,9 @@ namespace RealtimeDestruction.Core
             int indexBase = output.Indices.Length;
             int subMeshBase = output.SubMeshes.Length;
             int entryBase = output.Entries.Length;
+            int partSubMeshes = subMeshCount + extraSubMeshes;
             output.Entries.ResizeUninitialized(entryBase + parts);
-            output.SubMeshes.ResizeUninitialized(subMeshBase + cells);
+            output.SubMeshes.ResizeUninitialized(subMeshBase + parts * partSubMeshes);
             MeshBatchEntry* entries = output.Entries.GetUnsafePtr() + entryBase;
             SubMeshRange* ranges = output.SubMeshes.GetUnsafePtr() + subMeshBase;
             int vertexRun = 0, indexRun = 0;
@@ -275,18 +316,20 @@ namespace RealtimeDestruction.Core
                 for (int s = 0; s < subMeshCount; s++)
                 {
                     int count = cursor[p * subMeshCount + s];
-                    ranges[p * subMeshCount + s] = new SubMeshRange(indexRun - partIndexStart, count);
+                    ranges[p * partSubMeshes + s] = new SubMeshRange(indexRun - partIndexStart, count);
                     cursor[p * subMeshCount + s] = indexBase + indexRun;
                     indexRun += count;
                 }
+                for (int s = subMeshCount; s < partSubMeshes; s++)
+                    ranges[p * partSubMeshes + s] = new SubMeshRange(indexRun - partIndexStart, 0);
                 entries[p] = new MeshBatchEntry
                 {
                     VertexStart = vertexBase + vertexRun,
                     VertexCount = partVertices,
                     IndexStart = indexBase + partIndexStart,
                     IndexCount = indexRun - partIndexStart,
-                    SubMeshStart = subMeshBase + p * subMeshCount,
-                    SubMeshCount = subMeshCount,
+                    SubMeshStart = subMeshBase + p * partSubMeshes,
+                    SubMeshCount = partSubMeshes,
                 };
                 vertexRun += partVertices;
             }

@@ -21,8 +21,6 @@ namespace RealtimeDestruction.Core
         [ReadOnly] public NativeArray<int> ParentBudget;
         public int Half;
         public int Generation;
-        public bool ComputeMass;
-        [ReadOnly] public NativeArray<int> InputClosed;
         public int InteriorSubMesh;
         public FractureSettings Settings;
 
@@ -56,8 +54,6 @@ namespace RealtimeDestruction.Core
                     !TryCut(k, piece, options, budget - remaining))
                     PassOn(k, piece);
             }
-            if (ComputeMass)
-                FractureMass.ComputeAll(Output, ref OutputPieces, Settings.Density, InputClosed[0] != 0);
         }
 
         void PassOn(int k, FracturePiece piece)
@@ -81,18 +77,21 @@ namespace RealtimeDestruction.Core
             if (result.Status != CutStatus.Cut)
                 return false;
 
-            Work.Parts.Clear(Parent.Layout);
-            IslandSplitter.Split(Work.Negative, ref Work.Parts, ref Work.Islands);
-            IslandSplitter.Split(Work.Positive, ref Work.Parts, ref Work.Islands);
-            if (Output.Count + Work.Parts.Count > maxOutput)
+            // Both sides are labelled before anything is written, so a cut that would exceed the budget leaves
+            // the output untouched; the parts then go straight into the output, negative side first.
+            int negativeParts = IslandSplitter.Count(Work.Negative, ref Work.Islands);
+            int positiveParts = IslandSplitter.Count(Work.Positive, ref Work.PositiveIslands);
+            if (Output.Count + negativeParts + positiveParts > maxOutput)
                 return false;
-            for (int p = 0; p < Work.Parts.Count; p++)
+            int first = Output.Count;
+            IslandSplitter.AppendCounted(Work.Negative, negativeParts, ref Output, ref Work.Islands);
+            IslandSplitter.AppendCounted(Work.Positive, positiveParts, ref Output, ref Work.PositiveIslands);
+            for (int index = first; index < Output.Count; index++)
             {
-                int index = Output.AddFrom(Work.Parts, p);
                 OutputPieces.Add(new FracturePiece
                 {
                     Generation = Generation,
-                    Id = FracturePlanner.ChildId(piece.Id, p),
+                    Id = FracturePlanner.ChildId(piece.Id, index - first),
                     Parent = piece.Id,
                     Bounds = FractureMass.Bounds(Output, index),
                 });

@@ -90,6 +90,21 @@ namespace RealtimeDestruction.Core
             return Entries.Length - 1;
         }
 
+        /// <summary>
+        /// Appends <paramref name="count"/> empty submeshes, starting at its index count, to mesh
+        /// <paramref name="index"/>, which must be the last mesh of the batch (its submeshes are the last ones).
+        /// </summary>
+        public void AppendEmptySubMeshes(int index, int count)
+        {
+            if (index != Entries.Length - 1)
+                throw new ArgumentException("Only the last mesh of a batch can take more submeshes.");
+            MeshBatchEntry entry = Entries[index];
+            for (int s = 0; s < count; s++)
+                SubMeshes.Add(new SubMeshRange(entry.IndexCount, 0));
+            entry.SubMeshCount += math.max(0, count);
+            Entries[index] = entry;
+        }
+
         /// <summary>Copies mesh <paramref name="index"/> into <paramref name="target"/>, replacing its contents.</summary>
         public unsafe void CopyTo(int index, ref MeshBuffers target)
         {

@@ -9,8 +9,9 @@ namespace RealtimeDestruction.Core
     /// <summary>
     /// One fracture as a graph of jobs: a root job that checks and takes in the input, then for each
     /// generation g one <see cref="FractureGenerationJob"/> per half of each slot of generation g - 1
-    /// (2^(g-1) jobs that run in parallel), then a chain of appends that gathers the last generation's slots
-    /// in order. Poll <see cref="IsCompleted"/> across frames; <see cref="Complete"/> waits (only if still
+    /// (2^(g-1) jobs that run in parallel), then per final slot a <see cref="FractureMassJob"/> (which also
+    /// waits for the <see cref="InputClosedJob"/> that runs beside the cuts), then a chain of appends that
+    /// gathers the last generation's slots in order. Poll <see cref="IsCompleted"/> across frames; <see cref="Complete"/> waits (only if still
     /// running) and returns the pieces. An operation can be scheduled again after <see cref="Complete"/>:
     /// its buffers are kept, so a reused operation allocates no managed memory and, once warm, little native
     /// memory. Main thread only. The input must stay alive and unchanged until the operation completes.
@@ -23,7 +24,6 @@ namespace RealtimeDestruction.Core
         FractureSlot[] m_Slots = new FractureSlot[0];
         FractureWorkspace[] m_Workspaces = new FractureWorkspace[0];
         JobHandle[] m_Handles = new JobHandle[0];
-        MeshBuffers m_RootWork;
         IslandScratch m_RootIslands;
         FractureResult m_Gathered;
         NativeArray<int> m_Status;
@@ -105,16 +105,15 @@ namespace RealtimeDestruction.Core
             {
                 Input = input,
                 Settings = clamped,
-                ComputeMass = generations == 0,
                 Output = m_Slots[0].Meshes,
                 OutputPieces = m_Slots[0].Pieces,
                 OutputBudget = m_Slots[0].Budget,
                 Status = m_Status,
-                InputClosed = m_InputClosed,
-                Work = m_RootWork,
                 Islands = m_RootIslands,
             };
             m_Handles[0] = Go(root, dependsOn, schedule);
+            var closed = new InputClosedJob { Input = input, Closed = m_InputClosed };
+            JobHandle closedHandle = Go(closed, dependsOn, schedule);
 
             int interior = input.SubMeshes.Length;
             for (int g = 1; g <= generations; g++)
@@ -131,8 +130,6 @@ namespace RealtimeDestruction.Core
                         ParentBudget = m_Slots[parent].Budget,
                         Half = g == 1 ? -1 : (s & 1),
                         Generation = g,
-                        ComputeMass = g == generations,
-                        InputClosed = m_InputClosed,
                         InteriorSubMesh = interior,
                         Settings = clamped,
                         Output = m_Slots[slot].Meshes,
@@ -151,6 +148,14 @@ namespace RealtimeDestruction.Core
             for (int s = 0; s < finalJobs; s++)
             {
                 int slot = generations == 0 ? 0 : SlotIndex(generations, s);
+                var mass = new FractureMassJob
+                {
+                    Meshes = m_Slots[slot].Meshes,
+                    Pieces = m_Slots[slot].Pieces,
+                    InputClosed = m_InputClosed,
+                    Density = clamped.Density,
+                };
+                JobHandle massHandle = Go(mass, JobHandle.CombineDependencies(m_Handles[slot], closedHandle), schedule);
                 var append = new FractureAppendJob
                 {
                     Source = m_Slots[slot].Meshes,
@@ -160,7 +165,7 @@ namespace RealtimeDestruction.Core
                     Pieces = m_Gathered.Pieces,
                 };
                 previous = schedule
-                    ? append.Schedule(JobHandle.CombineDependencies(previous, m_Handles[slot]))
+                    ? append.Schedule(JobHandle.CombineDependencies(previous, massHandle))
                     : Ran(append);
             }
             m_Handle = previous;
@@ -217,8 +222,6 @@ namespace RealtimeDestruction.Core
                     grown[i] = new FractureWorkspace(m_Layout, k_Allocator);
                 m_Workspaces = grown;
             }
-            if (!m_RootWork.IsCreated)
-                m_RootWork = new MeshBuffers(m_Layout, 64, 64, 4, k_Allocator);
             if (!m_RootIslands.IsCreated)
                 m_RootIslands = new IslandScratch(k_Allocator);
             if (!m_Status.IsCreated)
@@ -238,7 +241,6 @@ namespace RealtimeDestruction.Core
                 m_Slots[i].Dispose();
             for (int i = 0; i < m_Workspaces.Length; i++)
                 m_Workspaces[i].Dispose();
-            if (m_RootWork.IsCreated) m_RootWork.Dispose();
             if (m_RootIslands.IsCreated) m_RootIslands.Dispose();
             if (m_Gathered.IsCreated) m_Gathered.Dispose();
             if (m_Status.IsCreated) m_Status.Dispose();

@@ -419,6 +419,58 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             }
         }
 
+        // Extra submeshes (a fracture root's empty interior submesh) follow each part's own, empty, at its index
+        // count, and change nothing else: for several parts and for the one-part copy.
+        [Test]
+        public void ExtraSubMeshes_AreAppendedEmptyToEveryPart_AndChangeNothingElse()
+        {
+            MeshBuffers a = BoxShape.Create(new float3(1f), Allocator.Persistent);
+            MeshBuffers b = BoxShape.CreateWithAlternatingSubMeshes(new float3(1f), Allocator.Persistent);
+            MeshCombine.Translate(ref b, new float3(0f, 0f, 5f));
+            MeshBuffers merged = MeshCombine.Merge(a, b, Allocator.Persistent);
+            var plain = new MeshBatch(merged.Layout, 64, 64, Allocator.Persistent);
+            var extra = new MeshBatch(merged.Layout, 64, 64, Allocator.Persistent);
+            var scratch = new IslandScratch(Allocator.Persistent);
+            var withExtra = new MeshBuffers(merged.Layout, 64, 64, 2, Allocator.Persistent);
+            var without = new MeshBuffers(merged.Layout, 64, 64, 2, Allocator.Persistent);
+            try
+            {
+                Assert.That(IslandSplitter.Split(merged, ref plain, ref scratch), Is.EqualTo(2));
+                Assert.That(IslandSplitter.Split(merged, ref extra, ref scratch, 2), Is.EqualTo(2));
+                Assert.That(IslandSplitter.Split(b, ref plain, ref scratch), Is.EqualTo(1));
+                Assert.That(IslandSplitter.Split(b, ref extra, ref scratch, 2), Is.EqualTo(1));
+                for (int p = 0; p < 3; p++)
+                {
+                    plain.CopyTo(p, ref without);
+                    extra.CopyTo(p, ref withExtra);
+                    string what = "part " + p;
+                    Assert.That(withExtra.SubMeshCount, Is.EqualTo(without.SubMeshCount + 2), what + ": two more submeshes");
+                    for (int s = 0; s < without.SubMeshCount; s++)
+                        Assert.That(withExtra.SubMeshes[s], Is.EqualTo(without.SubMeshes[s]), what + ": submesh " + s);
+                    for (int s = without.SubMeshCount; s < withExtra.SubMeshCount; s++)
+                    {
+                        Assert.That(withExtra.SubMeshes[s].IndexStart, Is.EqualTo(without.IndexCount), what + ": extra starts at the end");
+                        Assert.That(withExtra.SubMeshes[s].IndexCount, Is.EqualTo(0), what + ": extra is empty");
+                    }
+                    without.SubMeshes.Clear();
+                    without.SubMeshes.AddRange(withExtra.SubMeshes.AsArray());
+                    AssertSameMesh(withExtra, without, what);
+                }
+                Assert.That(() => IslandSplitter.Split(merged, ref extra, ref scratch, -1), Throws.ArgumentException);
+            }
+            finally
+            {
+                without.Dispose();
+                withExtra.Dispose();
+                scratch.Dispose();
+                extra.Dispose();
+                plain.Dispose();
+                merged.Dispose();
+                a.Dispose();
+                b.Dispose();
+            }
+        }
+
         [Test]
         public void TriangleSoup_GivesOnePartPerTriangle_InTriangleOrder_WithoutUnusedVertices()
         {
