@@ -11,7 +11,6 @@ namespace RealtimeDestruction.Core
         public CutScratch Cut;
         public IslandScratch Islands;
         public IslandScratch PositiveIslands;
-        public MeshBuffers Piece;
         public MeshBuffers Positive;
         public MeshBuffers Negative;
 
@@ -20,19 +19,17 @@ namespace RealtimeDestruction.Core
             Cut = new CutScratch(allocator);
             Islands = new IslandScratch(allocator);
             PositiveIslands = new IslandScratch(allocator);
-            Piece = new MeshBuffers(layout, 64, 64, 4, allocator);
             Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
             Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
         }
 
-        public bool IsCreated => Piece.IsCreated;
+        public bool IsCreated => Positive.IsCreated;
 
         public void Dispose()
         {
             Cut.Dispose();
             Islands.Dispose();
             PositiveIslands.Dispose();
-            Piece.Dispose();
             Positive.Dispose();
             Negative.Dispose();
         }

@@ -17,27 +17,33 @@ namespace RealtimeDestruction.Core
         {
             if (!mesh.IsCreated)
                 return CutStatus.InvalidArguments;
-            int vertexCount = mesh.Positions.Length;
-            int indexCount = mesh.Indices.Length;
+            return Validate(MeshSource.From(mesh), interiorSubMesh);
+        }
+
+        /// <summary><see cref="Validate(in MeshBuffers, int)"/> of a mesh read in place.</summary>
+        internal static CutStatus Validate(in MeshSource mesh, int interiorSubMesh)
+        {
+            int vertexCount = mesh.VertexCount;
+            int indexCount = mesh.IndexCount;
             if (vertexCount == 0 || indexCount == 0)
                 return CutStatus.EmptyMesh;
             if (indexCount % 3 != 0)
                 return CutStatus.IndexCountNotMultipleOfThree;
-            if (mesh.Attributes.Length != vertexCount * mesh.Layout.Stride)
+            if (mesh.AttributeCount != vertexCount * mesh.Layout.Stride)
                 return CutStatus.AttributeCountMismatch;
 
-            float3* p = mesh.Positions.GetUnsafeReadOnlyPtr();
+            float3* p = mesh.Positions;
             for (int i = 0; i < vertexCount; i++)
                 if (!math.all(math.isfinite(p[i])))
                     return CutStatus.NonFinitePosition;
 
-            int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
+            int* indices = mesh.Indices;
             uint limit = (uint)vertexCount;
             for (int i = 0; i < indexCount; i++)
                 if ((uint)indices[i] >= limit)
                     return CutStatus.IndexOutOfRange;
 
-            int subMeshCount = mesh.SubMeshes.Length;
+            int subMeshCount = mesh.SubMeshCount;
             if (subMeshCount == 0 || interiorSubMesh < -1 || interiorSubMesh >= subMeshCount)
                 return CutStatus.InvalidSubMeshes;
             int expectedStart = 0;

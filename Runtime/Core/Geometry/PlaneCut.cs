@@ -44,6 +44,26 @@ namespace RealtimeDestruction.Core
         public static CutResult Cut(in MeshBuffers input, CutPlane plane, in CutOptions options,
             ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
         {
+            if (!input.IsCreated)
+            {
+                if (positive.IsCreated) positive.Clear(input.Layout);
+                if (negative.IsCreated) negative.Clear(input.Layout);
+                return new CutResult { Status = CutStatus.InvalidArguments };
+            }
+            return Cut(MeshSource.From(input), plane, options, ref positive, ref negative, ref scratch);
+        }
+
+        /// <summary>Cuts mesh <paramref name="index"/> of <paramref name="batch"/> in place, without copying it
+        /// out; otherwise the same as the public overload.</summary>
+        internal static CutResult Cut(in MeshBatch batch, int index, CutPlane plane, in CutOptions options,
+            ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
+        {
+            return Cut(MeshSource.From(batch, index), plane, options, ref positive, ref negative, ref scratch);
+        }
+
+        static CutResult Cut(in MeshSource input, CutPlane plane, in CutOptions options,
+            ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
+        {
             var result = new CutResult();
             result.Status = MeshValidation.Validate(input, options.InteriorSubMesh);
             if (result.Status == CutStatus.Cut && !plane.IsValid)

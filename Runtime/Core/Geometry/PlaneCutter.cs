@@ -19,7 +19,7 @@ namespace RealtimeDestruction.Core
         const byte k_Skip = 0, k_Positive = 1, k_Negative = 2, k_Straddle = 3;
         const int k_Unknown = -2;
 
-        MeshBuffers m_In;
+        MeshSource m_In;
         MeshBuffers m_Pos;
         MeshBuffers m_Neg;
         CutScratch m_S;
@@ -58,7 +58,7 @@ namespace RealtimeDestruction.Core
         /// <summary>The mesh size the tolerance is relative to (valid once <see cref="Run"/> has classified).</summary>
         public float Scale => m_Scale;
 
-        public PlaneCutter(in MeshBuffers input, CutPlane unitPlane, in CutOptions options, MeshBuffers positive,
+        public PlaneCutter(in MeshSource input, CutPlane unitPlane, in CutOptions options, MeshBuffers positive,
             MeshBuffers negative, CutScratch scratch)
         {
             this = default;
@@ -83,12 +83,12 @@ namespace RealtimeDestruction.Core
         /// <paramref name="refuseNonManifold"/> asks for another plane instead.</summary>
         public bool Run(ref CutResult result, bool refuseNonManifold)
         {
-            m_VertexCount = m_In.Positions.Length;
+            m_VertexCount = m_In.VertexCount;
             m_Stride = m_Layout.Stride;
-            m_P = m_In.Positions.GetUnsafeReadOnlyPtr();
-            m_A = m_In.Attributes.GetUnsafeReadOnlyPtr();
-            m_I = m_In.Indices.GetUnsafeReadOnlyPtr();
-            int triangleCount = m_In.Indices.Length / 3;
+            m_P = m_In.Positions;
+            m_A = m_In.Attributes;
+            m_I = m_In.Indices;
+            int triangleCount = m_In.IndexCount / 3;
 
             ClassifyVertices();
             int straddles = ClassifyTriangles(triangleCount, ref result, out int positives, out int negatives);
@@ -218,17 +218,17 @@ namespace RealtimeDestruction.Core
 
         void CopyWhole(MeshBuffers target)
         {
-            int v = m_In.Positions.Length;
+            int v = m_In.VertexCount;
             target.Positions.ResizeUninitialized(v);
             UnsafeUtility.MemCpy(target.Positions.GetUnsafePtr(), m_P, (long)v * sizeof(float3));
-            int a = m_In.Attributes.Length;
+            int a = m_In.AttributeCount;
             target.Attributes.ResizeUninitialized(a);
             if (a > 0)
                 UnsafeUtility.MemCpy(target.Attributes.GetUnsafePtr(), m_A, (long)a * sizeof(float));
-            int i = m_In.Indices.Length;
+            int i = m_In.IndexCount;
             target.Indices.ResizeUninitialized(i);
             UnsafeUtility.MemCpy(target.Indices.GetUnsafePtr(), m_I, (long)i * sizeof(int));
-            for (int s = 0; s < m_In.SubMeshes.Length; s++)
+            for (int s = 0; s < m_In.SubMeshCount; s++)
                 target.SubMeshes.Add(m_In.SubMeshes[s]);
             if (m_Options.InteriorSubMesh < 0)
                 target.CloseSubMesh();
@@ -462,14 +462,14 @@ namespace RealtimeDestruction.Core
             }
             m_RemapPos = m_S.RemapPositive.GetUnsafePtr();
             m_RemapNeg = m_S.RemapNegative.GetUnsafePtr();
-            int triangles = m_In.Indices.Length / 3;
+            int triangles = m_In.IndexCount / 3;
             int extraVertices = 4 * result.SplitTriangleCount + 16;
             m_OutPos.Begin(m_Pos, n / 2 + extraVertices, 3 * (triangles / 2 + 4 * result.SplitTriangleCount) + 48);
             m_OutNeg.Begin(m_Neg, n / 2 + extraVertices, 3 * (triangles / 2 + 4 * result.SplitTriangleCount) + 48);
 
             int straddle = 0;
             int interior = m_Options.InteriorSubMesh;
-            for (int s = 0; s < m_In.SubMeshes.Length; s++)
+            for (int s = 0; s < m_In.SubMeshCount; s++)
             {
                 SubMeshRange range = m_In.SubMeshes[s];
                 int first = range.IndexStart / 3, end = first + range.IndexCount / 3;

@@ -64,15 +64,15 @@ namespace RealtimeDestruction.Core
 
         bool TryCut(int k, FracturePiece piece, CutOptions options, int maxOutput)
         {
-            Parent.CopyTo(k, ref Work.Piece);
+            // The piece is cut where it lies in the parent batch, without a copy.
             var random = FracturePlanner.PieceRandom(Settings.Seed, piece.Id);
             CutPlane plane = FracturePlanner.PlaneFor(Settings, piece.Bounds, ref random);
-            CutResult result = PlaneCut.Cut(Work.Piece, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+            CutResult result = PlaneCut.Cut(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
             if (result.Status == CutStatus.NotCut)
             {
                 // A plane through the mean of the vertices always has vertices on both sides.
-                plane = CutPlane.FromPointNormal(VertexMean(Work.Piece), plane.Normal);
-                result = PlaneCut.Cut(Work.Piece, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+                plane = CutPlane.FromPointNormal(VertexMean(Parent, k), plane.Normal);
+                result = PlaneCut.Cut(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
             }
             if (result.Status != CutStatus.Cut)
                 return false;
@@ -99,17 +99,18 @@ namespace RealtimeDestruction.Core
             return true;
         }
 
-        static float3 VertexMean(in MeshBuffers mesh)
+        static float3 VertexMean(in MeshBatch batch, int index)
         {
+            MeshBatchEntry e = batch.Entries[index];
             double x = 0, y = 0, z = 0;
-            int n = mesh.Positions.Length;
-            for (int i = 0; i < n; i++)
+            for (int i = e.VertexStart; i < e.VertexStart + e.VertexCount; i++)
             {
-                float3 p = mesh.Positions[i];
+                float3 p = batch.Positions[i];
                 x += p.x;
                 y += p.y;
                 z += p.z;
             }
+            int n = e.VertexCount;
             return new float3((float)(x / n), (float)(y / n), (float)(z / n));
         }
     }

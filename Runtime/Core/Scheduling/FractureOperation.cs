@@ -28,6 +28,8 @@ namespace RealtimeDestruction.Core
         FractureResult m_Gathered;
         NativeArray<int> m_Status;
         NativeArray<int> m_InputClosed;
+        NativeArray<int> m_Sizes;
+        JobHandle[] m_MassHandles = new JobHandle[0];
         JobHandle m_Handle;
         bool m_Pending;
         bool m_Disposed;
@@ -144,7 +146,7 @@ namespace RealtimeDestruction.Core
             if (!m_Gathered.IsCreated)
                 m_Gathered = new FractureResult(m_Layout, k_Allocator);
             int finalJobs = generations == 0 ? 1 : 1 << (generations - 1);
-            JobHandle previous = default;
+            JobHandle allMass = default;
             for (int s = 0; s < finalJobs; s++)
             {
                 int slot = generations == 0 ? 0 : SlotIndex(generations, s);
@@ -154,19 +156,27 @@ namespace RealtimeDestruction.Core
                     Pieces = m_Slots[slot].Pieces,
                     InputClosed = m_InputClosed,
                     Density = clamped.Density,
+                    Sizes = m_Sizes,
+                    SizesIndex = s,
                 };
-                JobHandle massHandle = Go(mass, JobHandle.CombineDependencies(m_Handles[slot], closedHandle), schedule);
+                m_MassHandles[s] = Go(mass, JobHandle.CombineDependencies(m_Handles[slot], closedHandle), schedule);
+                allMass = JobHandle.CombineDependencies(allMass, m_MassHandles[s]);
+            }
+            JobHandle previous = allMass;
+            for (int s = 0; s < finalJobs; s++)
+            {
+                int slot = generations == 0 ? 0 : SlotIndex(generations, s);
                 var append = new FractureAppendJob
                 {
                     Source = m_Slots[slot].Meshes,
                     SourcePieces = m_Slots[slot].Pieces,
                     First = s == 0,
+                    Sizes = m_Sizes,
+                    SlotCount = finalJobs,
                     Meshes = m_Gathered.Meshes,
                     Pieces = m_Gathered.Pieces,
                 };
-                previous = schedule
-                    ? append.Schedule(JobHandle.CombineDependencies(previous, massHandle))
-                    : Ran(append);
+                previous = schedule ? append.Schedule(previous) : Ran(append);
             }
             m_Handle = previous;
             m_Pending = schedule;
@@ -224,6 +234,13 @@ namespace RealtimeDestruction.Core
             }
             if (!m_RootIslands.IsCreated)
                 m_RootIslands = new IslandScratch(k_Allocator);
+            int sizes = workspaces * FractureSizes.Stride;
+            if (!m_Sizes.IsCreated || m_Sizes.Length < sizes)
+            {
+                if (m_Sizes.IsCreated) m_Sizes.Dispose();
+                m_Sizes = new NativeArray<int>(sizes, k_Allocator);
+                m_MassHandles = new JobHandle[workspaces];
+            }
             if (!m_Status.IsCreated)
                 m_Status = new NativeArray<int>(1, k_Allocator);
             if (!m_InputClosed.IsCreated)
@@ -245,6 +262,7 @@ namespace RealtimeDestruction.Core
             if (m_Gathered.IsCreated) m_Gathered.Dispose();
             if (m_Status.IsCreated) m_Status.Dispose();
             if (m_InputClosed.IsCreated) m_InputClosed.Dispose();
+            if (m_Sizes.IsCreated) m_Sizes.Dispose();
             m_Disposed = true;
         }
     }
