@@ -7,18 +7,19 @@ namespace RealtimeDestruction.Core
     /// <summary>
     /// Reusable working buffers for <see cref="IslandSplitter"/>. Create one per thread (a job owns its own), pass it
     /// to every call, dispose it when done. Buffers grow to the largest mesh split and keep that size, so repeated
-    /// calls allocate nothing once warmed up. About 36 bytes per vertex plus 4 per triangle and 4 (submeshes + 1) per
+    /// calls allocate nothing once warmed up. About 24 bytes per vertex plus 4 per triangle and 4 (submeshes + 1) per
     /// part. Not thread-safe.
     /// </summary>
     public struct IslandScratch : IDisposable
     {
-        // Exact-position weld: an open-addressing table of vertex indices (-1 = empty), and vertex -> position id.
-        internal NativeList<int> Table;
-        internal NativeList<int> VertexPosition;
-        // Union-find over position ids: parent id, or -(set size) at a root.
+        // Union-find over vertex indices: parent vertex, or -(set size) at a root.
         internal NativeList<int> Parent;
-        // Per position id: its part, or -1 when no triangle uses it.
-        internal NativeList<int> PositionPart;
+        // Exact-position table of vertex indices (-1 = empty) over the vertices outside the largest set.
+        internal NativeList<int> Table;
+        // Per root vertex: its part, or -1.
+        internal NativeList<int> RootPart;
+        // Per vertex: whether it is in the largest set while positions are joined, then its part (-1: unused).
+        internal NativeList<int> VertexPart;
         // Per triangle: its part.
         internal NativeList<int> TrianglePart;
         // Per vertex: its index inside its part, or -1 when no triangle uses it.
@@ -30,26 +31,26 @@ namespace RealtimeDestruction.Core
 
         public IslandScratch(AllocatorManager.AllocatorHandle allocator)
         {
-            Table = new NativeList<int>(64, allocator);
-            VertexPosition = new NativeList<int>(64, allocator);
             Parent = new NativeList<int>(64, allocator);
-            PositionPart = new NativeList<int>(64, allocator);
+            Table = new NativeList<int>(64, allocator);
+            RootPart = new NativeList<int>(64, allocator);
+            VertexPart = new NativeList<int>(64, allocator);
             TrianglePart = new NativeList<int>(64, allocator);
             VertexRemap = new NativeList<int>(64, allocator);
             PartVertexStart = new NativeList<int>(16, allocator);
             PartIndexCursor = new NativeList<int>(16, allocator);
         }
 
-        public bool IsCreated => VertexPosition.IsCreated;
+        public bool IsCreated => Parent.IsCreated;
 
         public void Dispose()
         {
             if (!IsCreated)
                 return;
-            Table.Dispose();
-            VertexPosition.Dispose();
             Parent.Dispose();
-            PositionPart.Dispose();
+            Table.Dispose();
+            RootPart.Dispose();
+            VertexPart.Dispose();
             TrianglePart.Dispose();
             VertexRemap.Dispose();
             PartVertexStart.Dispose();

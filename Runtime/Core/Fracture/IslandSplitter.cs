@@ -26,8 +26,8 @@ namespace RealtimeDestruction.Core
     /// <item>Input: a mesh with no triangle gives no part. Any other mesh must pass
     /// <see cref="MeshValidation.Validate"/> (created, finite positions, indices in range, submeshes tiling the index
     /// list); otherwise an <see cref="ArgumentException"/> is thrown before anything is appended.</item>
-    /// <item>Cost: expected O(vertices + indices + parts x submeshes) time: an exact-position hash table (the weld
-    /// of <see cref="PositionWelder"/> at tolerance 0) and a union-find with union by size and path halving.
+    /// <item>Cost: expected O(vertices + indices + parts x submeshes) time: a union-find over vertex indices (union
+    /// by size, path halving), then an exact-position hash table over the vertices outside its largest set.
     /// Memory: only growth of the output batch and of the caller's <see cref="IslandScratch"/>. Single-threaded;
     /// separate calls with separate scratch and output may run concurrently.</item>
     /// </list>
@@ -151,13 +151,10 @@ namespace RealtimeDestruction.Core
             return i;
         }
 
-        static void Union(int* parent, int a, int b)
+        // Joins the sets of roots a and b (a != b) and returns the new root. Roots hold -(size): the smaller
+        // set goes under the larger.
+        static int Link(int* parent, int a, int b)
         {
-            a = Find(parent, a);
-            b = Find(parent, b);
-            if (a == b)
-                return;
-            // Roots hold -(size): attach the smaller set under the larger.
             if (parent[a] > parent[b])
             {
                 int t = a;
@@ -166,41 +163,15 @@ namespace RealtimeDestruction.Core
             }
             parent[a] += parent[b];
             parent[b] = a;
+            return a;
         }
 
-        // vertexPosition[v] = a dense id shared exactly by the vertices whose positions compare equal, numbered in
-        // order of first appearance. Returns the number of ids. Load factor at most 1/2, linear probing.
-        static int WeldExact(float3* positions, int vertexCount, int* vertexPosition, ref IslandScratch scratch)
+        static void Union(int* parent, int a, int b)
         {
-            int capacity = math.ceilpow2(math.max(16, vertexCount * 2));
-            int mask = capacity - 1;
-            scratch.Table.ResizeUninitialized(capacity);
-            int* table = scratch.Table.GetUnsafePtr();
-            UnsafeUtility.MemSet(table, 0xFF, (long)capacity * sizeof(int));
-            int count = 0;
-            for (int v = 0; v < vertexCount; v++)
-            {
-                float3 p = positions[v];
-                int slot = (int)(Hash(p) & (uint)mask);
-                while (true)
-                {
-                    int j = table[slot];
-                    if (j < 0)
-                    {
-                        table[slot] = v;
-                        vertexPosition[v] = count++;
-                        break;
-                    }
-                    float3 q = positions[j];
-                    if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    {
-                        vertexPosition[v] = vertexPosition[j];
-                        break;
-                    }
-                    slot = (slot + 1) & mask;
-                }
-            }
-            return count;
+            a = Find(parent, a);
+            b = Find(parent, b);
+            if (a != b)
+                Link(parent, a, b);
         }
 
         static uint Hash(float3 p)
@@ -214,8 +185,12 @@ namespace RealtimeDestruction.Core
             return h;
         }
 
-        // Welds positions, unites the corners of every triangle and numbers the parts by first triangle. Leaves
-        // VertexPosition, PositionPart (per position id) and TrianglePart filled. Returns the part count.
+        // Labels the parts, numbered by first triangle, and returns their count. Two steps:
+        // 1. a union-find over vertex indices joins the corners of every triangle (no hashing);
+        // 2. sets that share an exact position (UV seams, the cap against the sides) are joined through a hash
+        //    table of the positions of every vertex outside the largest set, probed by the vertices inside it.
+        //    A mesh that step 1 leaves in one set needs no table; a cut piece's largest set is most of it.
+        // For more than one part, leaves VertexPart (-1 where no triangle reaches) and TrianglePart filled.
         static int Label(in MeshBuffers mesh, ref IslandScratch scratch)
         {
             int vertexCount = mesh.VertexCount;
@@ -223,38 +198,111 @@ namespace RealtimeDestruction.Core
             float3* positions = mesh.Positions.GetUnsafeReadOnlyPtr();
             int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
 
-            scratch.VertexPosition.ResizeUninitialized(vertexCount);
-            int* vertexPosition = scratch.VertexPosition.GetUnsafePtr();
-            int positionCount = WeldExact(positions, vertexCount, vertexPosition, ref scratch);
-
-            scratch.Parent.ResizeUninitialized(positionCount);
+            scratch.Parent.ResizeUninitialized(vertexCount);
             int* parent = scratch.Parent.GetUnsafePtr();
-            UnsafeUtility.MemSet(parent, 0xFF, (long)positionCount * sizeof(int)); // every id a root of size 1
+            UnsafeUtility.MemSet(parent, 0xFF, (long)vertexCount * sizeof(int)); // every vertex a root of size 1
             for (int t = 0; t < triangleCount; t++)
             {
-                int a = vertexPosition[indices[3 * t]];
-                Union(parent, a, vertexPosition[indices[3 * t + 1]]);
-                Union(parent, a, vertexPosition[indices[3 * t + 2]]);
+                int a = Find(parent, indices[3 * t]);
+                int b = Find(parent, indices[3 * t + 1]);
+                if (a != b)
+                    a = Link(parent, a, b);
+                int c = Find(parent, indices[3 * t + 2]);
+                if (a != c)
+                    Link(parent, a, c);
             }
 
-            scratch.PositionPart.ResizeUninitialized(positionCount);
-            int* positionPart = scratch.PositionPart.GetUnsafePtr();
-            UnsafeUtility.MemSet(positionPart, 0xFF, (long)positionCount * sizeof(int));
+            int largest = -1;
+            for (int v = 0; v < vertexCount; v++)
+                if (parent[v] < 0 && (largest < 0 || parent[v] < parent[largest]))
+                    largest = v;
+            int outside = vertexCount + parent[largest];
+            if (outside == 0)
+                return 1;
+            JoinSharedPositions(positions, vertexCount, parent, largest, outside, ref scratch);
+
+            scratch.RootPart.ResizeUninitialized(vertexCount);
+            int* rootPart = scratch.RootPart.GetUnsafePtr();
+            UnsafeUtility.MemSet(rootPart, 0xFF, (long)vertexCount * sizeof(int));
             scratch.TrianglePart.ResizeUninitialized(triangleCount);
             int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
             int parts = 0;
             for (int t = 0; t < triangleCount; t++)
             {
-                int root = Find(parent, vertexPosition[indices[3 * t]]);
-                if (positionPart[root] < 0)
-                    positionPart[root] = parts++;
-                trianglePart[t] = positionPart[root];
+                int root = Find(parent, indices[3 * t]);
+                if (rootPart[root] < 0)
+                    rootPart[root] = parts++;
+                trianglePart[t] = rootPart[root];
             }
-            // Spread each root's part to every id of its set (ids no triangle uses stay -1). A root's own entry is
-            // final before any member reads it, and members only write their own entry.
-            for (int id = 0; id < positionCount; id++)
-                positionPart[id] = positionPart[Find(parent, id)];
+            if (parts <= 1)
+                return parts;
+            scratch.VertexPart.ResizeUninitialized(vertexCount);
+            int* vertexPart = scratch.VertexPart.GetUnsafePtr();
+            for (int v = 0; v < vertexCount; v++)
+                vertexPart[v] = rootPart[Find(parent, v)];
             return parts;
+        }
+
+        // Step 2 of Label: joins every set that has a vertex at the exact position of a vertex of another set.
+        // Load factor at most 1/2, linear probing; the table holds one vertex per distinct position outside the
+        // largest set.
+        static void JoinSharedPositions(float3* positions, int vertexCount, int* parent, int largest, int outside,
+            ref IslandScratch scratch)
+        {
+            // Which vertices are in the largest set, fixed before any join moves roots.
+            scratch.VertexPart.ResizeUninitialized(vertexCount);
+            int* inLargest = scratch.VertexPart.GetUnsafePtr();
+            for (int v = 0; v < vertexCount; v++)
+                inLargest[v] = Find(parent, v) == largest ? 1 : 0;
+
+            int capacity = math.ceilpow2(math.max(16, outside * 2));
+            int mask = capacity - 1;
+            scratch.Table.ResizeUninitialized(capacity);
+            int* table = scratch.Table.GetUnsafePtr();
+            UnsafeUtility.MemSet(table, 0xFF, (long)capacity * sizeof(int));
+            for (int v = 0; v < vertexCount; v++)
+            {
+                if (inLargest[v] != 0)
+                    continue;
+                float3 p = positions[v];
+                int slot = (int)(Hash(p) & (uint)mask);
+                while (true)
+                {
+                    int j = table[slot];
+                    if (j < 0)
+                    {
+                        table[slot] = v;
+                        break;
+                    }
+                    float3 q = positions[j];
+                    if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    {
+                        Union(parent, j, v);
+                        break;
+                    }
+                    slot = (slot + 1) & mask;
+                }
+            }
+            for (int v = 0; v < vertexCount; v++)
+            {
+                if (inLargest[v] == 0)
+                    continue;
+                float3 p = positions[v];
+                int slot = (int)(Hash(p) & (uint)mask);
+                while (true)
+                {
+                    int j = table[slot];
+                    if (j < 0)
+                        break;
+                    float3 q = positions[j];
+                    if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    {
+                        Union(parent, j, v);
+                        break;
+                    }
+                    slot = (slot + 1) & mask;
+                }
+            }
         }
 
         static void WriteParts(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
@@ -266,8 +314,7 @@ namespace RealtimeDestruction.Core
             float* attributes = stride > 0 ? mesh.Attributes.GetUnsafeReadOnlyPtr() : null;
             int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
             SubMeshRange* subMeshes = mesh.SubMeshes.GetUnsafeReadOnlyPtr();
-            int* vertexPosition = scratch.VertexPosition.GetUnsafePtr();
-            int* positionPart = scratch.PositionPart.GetUnsafePtr();
+            int* vertexPart = scratch.VertexPart.GetUnsafePtr();
             int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
 
             // Vertices: keep the used ones, numbered within their part in input order.
@@ -282,7 +329,7 @@ namespace RealtimeDestruction.Core
             UnsafeUtility.MemClear(vertexStart, (long)(parts + 1) * sizeof(int));
             for (int v = 0; v < vertexCount; v++)
                 if (remap[v] == 0)
-                    remap[v] = vertexStart[positionPart[vertexPosition[v]]]++;
+                    remap[v] = vertexStart[vertexPart[v]]++;
 
             // Indices: count per part and submesh.
             int cells = parts * subMeshCount;
@@ -344,7 +391,7 @@ namespace RealtimeDestruction.Core
                 int local = remap[v];
                 if (local < 0)
                     continue;
-                int at = vertexStart[positionPart[vertexPosition[v]]] + local;
+                int at = vertexStart[vertexPart[v]] + local;
                 outPositions[at] = positions[v];
                 float* from = attributes + (long)v * stride;
                 float* to = outAttributes + (long)at * stride;

@@ -471,6 +471,104 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             }
         }
 
+        // Unit boxes (separate vertices per face, so nothing is joined by index across faces) on random integer
+        // grid cells touch exactly when their cells are 26-neighbours, by a shared corner, edge or face position.
+        // The parts must be the connected components of that neighbourhood, ordered by their first box.
+        [Test]
+        public void BoxesOnAGrid_GiveTheComponentsOfTheirNeighbourhood([Values(1, 2, 3, 4, 5)] int seed)
+        {
+            var random = new Unity.Mathematics.Random((uint)seed * 7919u);
+            const int boxes = 60, size = 6;
+            var cells = new System.Collections.Generic.List<float3>();
+            while (cells.Count < boxes)
+            {
+                var cell = new float3(random.NextInt(0, size), random.NextInt(0, size), random.NextInt(0, size));
+                if (!cells.Contains(cell))
+                    cells.Add(cell);
+            }
+            // Reference: components by flood fill over cells, numbered by first cell.
+            var component = new int[boxes];
+            for (int i = 0; i < boxes; i++)
+                component[i] = -1;
+            int components = 0;
+            for (int i = 0; i < boxes; i++)
+            {
+                if (component[i] >= 0)
+                    continue;
+                var stack = new System.Collections.Generic.Stack<int>();
+                component[i] = components;
+                stack.Push(i);
+                while (stack.Count > 0)
+                {
+                    int at = stack.Pop();
+                    for (int j = 0; j < boxes; j++)
+                    {
+                        float3 d = math.abs(cells[j] - cells[at]);
+                        if (component[j] < 0 && d.x <= 1f && d.y <= 1f && d.z <= 1f)
+                        {
+                            component[j] = components;
+                            stack.Push(j);
+                        }
+                    }
+                }
+                components++;
+            }
+
+            MeshBuffers merged = default;
+            MeshBatch batch = default;
+            var scratch = new IslandScratch(Allocator.Persistent);
+            var part = default(MeshBuffers);
+            try
+            {
+                for (int i = 0; i < boxes; i++)
+                {
+                    MeshBuffers box = BoxShape.Create(new float3(1f), Allocator.Persistent);
+                    MeshCombine.Translate(ref box, cells[i] + 0.5f);
+                    if (!merged.IsCreated)
+                    {
+                        merged = box;
+                        continue;
+                    }
+                    MeshBuffers next = MeshCombine.Merge(merged, box, Allocator.Persistent);
+                    merged.Dispose();
+                    box.Dispose();
+                    merged = next;
+                }
+                batch = new MeshBatch(merged.Layout, 64, 64, Allocator.Persistent);
+                part = new MeshBuffers(merged.Layout, 64, 64, 2, Allocator.Persistent);
+                Assert.That(IslandSplitter.Split(merged, ref batch, ref scratch), Is.EqualTo(components), "one part per component");
+                for (int c = 0; c < components; c++)
+                {
+                    int members = 0;
+                    float3 lowest = new float3(float.MaxValue);
+                    for (int i = 0; i < boxes; i++)
+                    {
+                        if (component[i] != c)
+                            continue;
+                        members++;
+                        if (members == 1)
+                            lowest = cells[i];
+                    }
+                    batch.CopyTo(c, ref part);
+                    string what = "part " + c;
+                    AssertStructure(part, true, what);
+                    Assert.That(part.IndexCount, Is.EqualTo(36 * members), what + ": its boxes' triangles");
+                    Assert.That(MeshStats.SignedVolume(part), Is.EqualTo((double)members).Within(1e-9), what + ": its boxes' volume");
+                    // Its first triangle is its first box's: the parts come in the order of their first box.
+                    float3 corner = math.min(math.min(part.Positions[part.Indices[0]], part.Positions[part.Indices[1]]),
+                        part.Positions[part.Indices[2]]);
+                    Assert.That(math.all(corner >= lowest) && math.all(corner <= lowest + 1f), Is.True, what + ": first box first");
+                }
+            }
+            finally
+            {
+                if (part.IsCreated) part.Dispose();
+                scratch.Dispose();
+                if (batch.IsCreated) batch.Dispose();
+                if (merged.IsCreated) merged.Dispose();
+            }
+        }
+
         [Test]
         public void TriangleSoup_GivesOnePartPerTriangle_InTriangleOrder_WithoutUnusedVertices()
         {
