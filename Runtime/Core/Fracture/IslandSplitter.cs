@@ -45,6 +45,19 @@ namespace RealtimeDestruction.Core
         }
 
         /// <summary>
+        /// <see cref="Count"/> without the O(n) <see cref="MeshValidation"/> pass, for a mesh that
+        /// <see cref="PlaneCut"/> has just written (valid by its contract).
+        /// </summary>
+        internal static int CountCutOutput(in MeshBuffers mesh, ref IslandScratch scratch)
+        {
+            if (!scratch.IsCreated)
+                throw new ArgumentException("IslandSplitter: the scratch is not created");
+            if (mesh.VertexCount == 0 || mesh.IndexCount == 0)
+                return 0;
+            return Label(mesh, ref scratch);
+        }
+
+        /// <summary>
         /// Appends every connected part of <paramref name="mesh"/> to <paramref name="output"/> (see the class
         /// contract) and returns how many were appended: 0 for a mesh without triangles, 1 when it is connected.
         /// </summary>

@@ -50,22 +50,33 @@ namespace RealtimeDestruction.Core
                 if (negative.IsCreated) negative.Clear(input.Layout);
                 return new CutResult { Status = CutStatus.InvalidArguments };
             }
-            return Cut(MeshSource.From(input), plane, options, ref positive, ref negative, ref scratch);
+            return Cut(MeshSource.From(input), true, plane, options, ref positive, ref negative, ref scratch);
         }
 
-        /// <summary>Cuts mesh <paramref name="index"/> of <paramref name="batch"/> in place, without copying it
-        /// out; otherwise the same as the public overload.</summary>
-        internal static CutResult Cut(in MeshBatch batch, int index, CutPlane plane, in CutOptions options,
+        /// <summary>
+        /// Cuts mesh <paramref name="index"/> of <paramref name="batch"/> in place, without copying it out, and
+        /// without the O(n) <see cref="MeshValidation"/> pass: for a fracture's own pieces, which come from a
+        /// validated input through this kernel and the island splitter (valid by their contracts). Otherwise the
+        /// same as the public overload.
+        /// </summary>
+        internal static CutResult CutOwnPiece(in MeshBatch batch, int index, CutPlane plane, in CutOptions options,
             ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
         {
-            return Cut(MeshSource.From(batch, index), plane, options, ref positive, ref negative, ref scratch);
+            return Cut(MeshSource.From(batch, index), false, plane, options, ref positive, ref negative, ref scratch);
         }
 
-        static CutResult Cut(in MeshSource input, CutPlane plane, in CutOptions options,
+        static CutResult Cut(in MeshSource input, bool validate, CutPlane plane, in CutOptions options,
             ref MeshBuffers positive, ref MeshBuffers negative, ref CutScratch scratch)
         {
             var result = new CutResult();
-            result.Status = MeshValidation.Validate(input, options.InteriorSubMesh);
+            if (validate)
+                result.Status = MeshValidation.Validate(input, options.InteriorSubMesh);
+            else if (input.VertexCount == 0 || input.IndexCount == 0)
+                result.Status = CutStatus.EmptyMesh;
+            else if (options.InteriorSubMesh < -1 || options.InteriorSubMesh >= input.SubMeshCount)
+                result.Status = CutStatus.InvalidSubMeshes;
+            else
+                result.Status = CutStatus.Cut;
             if (result.Status == CutStatus.Cut && !plane.IsValid)
                 result.Status = CutStatus.InvalidPlane;
             if (result.Status == CutStatus.Cut &&

@@ -67,20 +67,20 @@ namespace RealtimeDestruction.Core
             // The piece is cut where it lies in the parent batch, without a copy.
             var random = FracturePlanner.PieceRandom(Settings.Seed, piece.Id);
             CutPlane plane = FracturePlanner.PlaneFor(Settings, piece.Bounds, ref random);
-            CutResult result = PlaneCut.Cut(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+            CutResult result = PlaneCut.CutOwnPiece(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
             if (result.Status == CutStatus.NotCut)
             {
                 // A plane through the mean of the vertices always has vertices on both sides.
                 plane = CutPlane.FromPointNormal(VertexMean(Parent, k), plane.Normal);
-                result = PlaneCut.Cut(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
+                result = PlaneCut.CutOwnPiece(Parent, k, plane, options, ref Work.Positive, ref Work.Negative, ref Work.Cut);
             }
             if (result.Status != CutStatus.Cut)
                 return false;
 
             // Both sides are labelled before anything is written, so a cut that would exceed the budget leaves
             // the output untouched; the parts then go straight into the output, negative side first.
-            int negativeParts = IslandSplitter.Count(Work.Negative, ref Work.Islands);
-            int positiveParts = IslandSplitter.Count(Work.Positive, ref Work.PositiveIslands);
+            int negativeParts = IslandSplitter.CountCutOutput(Work.Negative, ref Work.Islands);
+            int positiveParts = IslandSplitter.CountCutOutput(Work.Positive, ref Work.PositiveIslands);
             if (Output.Count + negativeParts + positiveParts > maxOutput)
                 return false;
             int first = Output.Count;
