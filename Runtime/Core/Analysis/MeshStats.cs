@@ -149,16 +149,58 @@ namespace RealtimeDestruction.Core
             idList.ResizeUninitialized(vertexCount);
             int* ids = (int*)idList.GetUnsafePtr();
             int welded = PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, scratchAllocator);
-            report.WeldedVertexCount = welded;
-
-            // Edges are bucketed by their smaller welded id (a counting sort, linear), then each bucket is scanned
-            // with per-id scratch: no hash table, and memory proportional to the mesh.
             int triangles = report.TriangleCount;
             var startList = new NativeList<int>(welded + 1, scratchAllocator);
             var entryList = new NativeList<int>(math.max(1, 3 * triangles), scratchAllocator);
             var stampList = new NativeList<int>(welded, scratchAllocator);
-            var useList = new NativeList<int2>(welded, scratchAllocator); // x: uses low->high, y: high->low
+            var useList = new NativeList<int2>(welded, scratchAllocator);
             var componentList = new NativeList<int>(welded, scratchAllocator);
+            CountEdges(vertexCount, indices, ids, welded, ref startList, ref entryList, ref stampList, ref useList,
+                ref componentList, ref report);
+            idList.Dispose();
+            startList.Dispose();
+            entryList.Dispose();
+            stampList.Dispose();
+            useList.Dispose();
+            componentList.Dispose();
+            return report;
+        }
+
+        /// <summary>
+        /// <see cref="AnalyzeEdges(in MeshBuffers, float, AllocatorManager.AllocatorHandle)"/> at weld tolerance 0,
+        /// in <paramref name="scratch"/>'s reused buffers instead of fresh ones: the same report, no allocation
+        /// once the scratch has grown to the mesh.
+        /// </summary>
+        internal static EdgeReport AnalyzeEdgesExact(in MeshBuffers mesh, ref EdgeAnalysisScratch scratch)
+        {
+            if (!mesh.IsCreated)
+                return new EdgeReport();
+            int vertexCount = mesh.VertexCount;
+            var report = new EdgeReport { TriangleCount = mesh.IndexCount / 3 };
+            if (vertexCount <= 0)
+            {
+                report.InvalidTriangles = report.TriangleCount;
+                return report;
+            }
+            scratch.Ids.ResizeUninitialized(vertexCount);
+            int* ids = (int*)scratch.Ids.GetUnsafePtr();
+            int welded = PositionWelder.WeldExact((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), vertexCount, ids,
+                ref scratch.WeldTable);
+            CountEdges(vertexCount, (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), ids, welded, ref scratch.Start,
+                ref scratch.Entries, ref scratch.Stamp, ref scratch.Uses, ref scratch.Components, ref report);
+            return report;
+        }
+
+        // Counts edge uses and components over welded ids (one per vertex, welded distinct), into the given lists,
+        // which it resizes.
+        static void CountEdges(int vertexCount, int* indices, int* ids, int welded, ref NativeList<int> startList,
+            ref NativeList<int> entryList, ref NativeList<int> stampList, ref NativeList<int2> useList,
+            ref NativeList<int> componentList, ref EdgeReport report)
+        {
+            report.WeldedVertexCount = welded;
+            // Edges are bucketed by their smaller welded id (a counting sort, linear), then each bucket is scanned
+            // with per-id scratch: no hash table, and memory proportional to the mesh.
+            int triangles = report.TriangleCount;
             startList.ResizeUninitialized(welded + 1);
             entryList.ResizeUninitialized(math.max(1, 3 * triangles));
             stampList.ResizeUninitialized(welded);
@@ -167,7 +209,7 @@ namespace RealtimeDestruction.Core
             int* start = (int*)startList.GetUnsafePtr();
             int* entries = (int*)entryList.GetUnsafePtr();
             int* stamp = (int*)stampList.GetUnsafePtr();
-            int2* uses = (int2*)useList.GetUnsafePtr();
+            int2* uses = (int2*)useList.GetUnsafePtr(); // x: uses low->high, y: high->low
             int* parent = (int*)componentList.GetUnsafePtr();
             UnsafeUtility.MemClear(start, (long)(welded + 1) * sizeof(int));
             UnsafeUtility.MemSet(stamp, 0xFF, (long)welded * sizeof(int));
@@ -258,13 +300,6 @@ namespace RealtimeDestruction.Core
                 if (parent[w] == w)
                     report.Components++;
 
-            idList.Dispose();
-            startList.Dispose();
-            entryList.Dispose();
-            stampList.Dispose();
-            useList.Dispose();
-            componentList.Dispose();
-            return report;
         }
 
         // Records the directed edge from -> to in the bucket of its smaller end: (larger end << 1) | (from < to).

@@ -129,14 +129,34 @@ namespace RealtimeDestruction.Core
             return math.ceilpow2(math.max(16, count * 2));
         }
 
+        /// <summary>
+        /// <see cref="Weld(float3*, int, float, int*, AllocatorManager.AllocatorHandle)"/> at tolerance 0, with the
+        /// hash table in the caller's <paramref name="table"/> (resized as needed and kept), so repeated welds
+        /// allocate nothing once it has grown.
+        /// </summary>
+        internal static int WeldExact(float3* positions, int count, int* ids, ref NativeList<int> table)
+        {
+            if (count <= 0)
+                return 0;
+            int capacity = TableCapacity(count);
+            table.ResizeUninitialized(capacity);
+            WeldExact(positions, count, ids, (int*)table.GetUnsafePtr(), capacity);
+            return NumberClusters(ids, count);
+        }
+
         // Stage 1: parent[i] = the first vertex with exactly the same position (i itself when it is the first).
         static void WeldExact(float3* positions, int count, int* parent, AllocatorManager.AllocatorHandle allocator)
         {
             int capacity = TableCapacity(count);
-            int mask = capacity - 1;
             var table = new NativeList<int>(capacity, allocator);
             table.ResizeUninitialized(capacity);
-            int* slots = (int*)table.GetUnsafePtr();
+            WeldExact(positions, count, parent, (int*)table.GetUnsafePtr(), capacity);
+            table.Dispose();
+        }
+
+        static void WeldExact(float3* positions, int count, int* parent, int* slots, int capacity)
+        {
+            int mask = capacity - 1;
             UnsafeUtility.MemSet(slots, 0xFF, (long)capacity * sizeof(int));
 
             for (int i = 0; i < count; i++)
@@ -163,7 +183,6 @@ namespace RealtimeDestruction.Core
                     slot = (slot + 1) & mask;
                 }
             }
-            table.Dispose();
         }
 
         static int Find(int* parent, int i)

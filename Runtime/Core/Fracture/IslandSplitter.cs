@@ -45,6 +45,18 @@ namespace RealtimeDestruction.Core
         }
 
         /// <summary>
+        /// <see cref="Split(in MeshBuffers, ref MeshBatch, ref IslandScratch, int)"/> without the O(n)
+        /// <see cref="MeshValidation"/> pass, for a mesh the caller has just validated.
+        /// </summary>
+        internal static int SplitValidated(in MeshBuffers mesh, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
+        {
+            CheckOutput(mesh, output, extraSubMeshes);
+            int parts = CountCutOutput(mesh, ref scratch);
+            Append(mesh, parts, ref output, ref scratch, extraSubMeshes);
+            return parts;
+        }
+
+        /// <summary>
         /// <see cref="Count"/> without the O(n) <see cref="MeshValidation"/> pass, for a mesh that
         /// <see cref="PlaneCut"/> has just written (valid by its contract).
         /// </summary>

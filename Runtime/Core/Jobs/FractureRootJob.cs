@@ -31,7 +31,7 @@ namespace RealtimeDestruction.Core
             Status[0] = (int)status;
             if (status != CutStatus.Cut)
                 return;
-            int parts = IslandSplitter.Split(Input, ref Output, ref Islands, 1);
+            int parts = IslandSplitter.SplitValidated(Input, ref Output, ref Islands, 1);
             for (int p = 0; p < parts; p++)
             {
                 OutputPieces.Add(new FracturePiece

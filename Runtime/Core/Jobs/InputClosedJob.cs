@@ -6,20 +6,23 @@ using Unity.Jobs;
 namespace RealtimeDestruction.Core
 {
     /// <summary>
-    /// Writes 1 to <see cref="Closed"/>[0] when <see cref="Input"/> is valid (<see cref="MeshValidation"/>) and
-    /// closed and consistently oriented at exact positions, else 0. Only the mass properties read it, so it runs
-    /// in parallel with the cuts and they wait for it only at the end.
+    /// Writes 1 to <see cref="Closed"/>[0] when the input was valid (<see cref="Status"/>[0], written by the
+    /// <see cref="FractureRootJob"/> this job runs after) and is closed and consistently oriented at exact
+    /// positions, else 0. Only the mass properties read it, so it runs in parallel with the cuts and they wait
+    /// for it only at the end. Its working memory is the operation's, reused from one fracture to the next.
     /// </summary>
     [BurstCompile]
     internal struct InputClosedJob : IJob
     {
         [ReadOnly] public MeshBuffers Input;
+        [ReadOnly] public NativeArray<int> Status;
         [WriteOnly] public NativeArray<int> Closed;
+        public EdgeAnalysisScratch Scratch;
 
         public void Execute()
         {
-            bool closed = MeshValidation.Validate(Input, -1) == CutStatus.Cut &&
-                          MeshStats.AnalyzeEdges(Input, 0f, Allocator.Temp).IsClosedAndOriented;
+            bool closed = Status[0] == (int)CutStatus.Cut &&
+                          MeshStats.AnalyzeEdgesExact(Input, ref Scratch).IsClosedAndOriented;
             Closed[0] = closed ? 1 : 0;
         }
     }

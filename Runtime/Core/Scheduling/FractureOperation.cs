@@ -25,6 +25,7 @@ namespace RealtimeDestruction.Core
         FractureWorkspace[] m_Workspaces = new FractureWorkspace[0];
         JobHandle[] m_Handles = new JobHandle[0];
         IslandScratch m_RootIslands;
+        EdgeAnalysisScratch m_EdgeScratch;
         FractureResult m_Gathered;
         NativeArray<int> m_Status;
         NativeArray<int> m_InputClosed;
@@ -114,8 +115,8 @@ namespace RealtimeDestruction.Core
                 Islands = m_RootIslands,
             };
             m_Handles[0] = Go(root, dependsOn, schedule);
-            var closed = new InputClosedJob { Input = input, Closed = m_InputClosed };
-            JobHandle closedHandle = Go(closed, dependsOn, schedule);
+            var closed = new InputClosedJob { Input = input, Status = m_Status, Closed = m_InputClosed, Scratch = m_EdgeScratch };
+            JobHandle closedHandle = Go(closed, m_Handles[0], schedule);
 
             int interior = input.SubMeshes.Length;
             for (int g = 1; g <= generations; g++)
@@ -234,6 +235,8 @@ namespace RealtimeDestruction.Core
             }
             if (!m_RootIslands.IsCreated)
                 m_RootIslands = new IslandScratch(k_Allocator);
+            if (!m_EdgeScratch.IsCreated)
+                m_EdgeScratch = new EdgeAnalysisScratch(k_Allocator);
             int sizes = workspaces * FractureSizes.Stride;
             if (!m_Sizes.IsCreated || m_Sizes.Length < sizes)
             {
@@ -259,6 +262,7 @@ namespace RealtimeDestruction.Core
             for (int i = 0; i < m_Workspaces.Length; i++)
                 m_Workspaces[i].Dispose();
             if (m_RootIslands.IsCreated) m_RootIslands.Dispose();
+            if (m_EdgeScratch.IsCreated) m_EdgeScratch.Dispose();
             if (m_Gathered.IsCreated) m_Gathered.Dispose();
             if (m_Status.IsCreated) m_Status.Dispose();
             if (m_InputClosed.IsCreated) m_InputClosed.Dispose();

@@ -279,6 +279,46 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             }
         }
 
+        // The reused-scratch analysis the fracture uses for its input must report exactly what the allocating one
+        // does, on closed, seamed, open, non-manifold and degenerate meshes, with one scratch shrinking and growing.
+        [Test]
+        public void AnalyzeEdgesExact_WithAReusedScratch_MatchesAnalyzeEdges()
+        {
+            var meshes = new MeshBuffers[6];
+            meshes[0] = IcosphereShape.Create(1f, 4, Allocator.Persistent);
+            meshes[1] = ArrayMesh.Cube(new float3(1f), float3.zero, Allocator.Persistent);
+            meshes[2] = TorusShape.Create(2f, 0.5f, 24, 12, Allocator.Persistent);
+            meshes[3] = ArrayMesh.Create(new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f, 1f, 0f), new float3(0f, 0f, 1f) },
+                new[] { 0, 1, 2, 0, 1, 3, 0, 1, 2, 2, 2, 3 }, Allocator.Persistent);
+            meshes[4] = IcosphereShape.Create(1f, 2, Allocator.Persistent);
+            meshes[4].Indices.RemoveAtSwapBack(meshes[4].Indices.Length - 1);
+            meshes[4].Indices.RemoveAtSwapBack(meshes[4].Indices.Length - 1);
+            meshes[4].Indices.RemoveAtSwapBack(meshes[4].Indices.Length - 1);
+            meshes[5] = IcosphereShape.Create(1f, 5, Allocator.Persistent);
+            var scratch = new EdgeAnalysisScratch(Allocator.Persistent);
+            try
+            {
+                for (int round = 0; round < 2; round++)
+                {
+                    for (int i = 0; i < meshes.Length; i++)
+                    {
+                        EdgeReport expected = MeshStats.AnalyzeEdges(meshes[i], 0f, Allocator.Temp);
+                        EdgeReport actual = MeshStats.AnalyzeEdgesExact(meshes[i], ref scratch);
+                        Assert.That(actual, Is.EqualTo(expected), "mesh " + i + ", round " + round);
+                    }
+                }
+                Assert.That(MeshStats.AnalyzeEdgesExact(meshes[0], ref scratch).IsClosedAndOriented, Is.True, "icosphere");
+                Assert.That(MeshStats.AnalyzeEdgesExact(meshes[3], ref scratch).IsClosed, Is.False, "open, non-manifold");
+                Assert.That(MeshStats.AnalyzeEdgesExact(meshes[4], ref scratch).BoundaryEdges, Is.EqualTo(3), "one triangle missing");
+            }
+            finally
+            {
+                scratch.Dispose();
+                for (int i = 0; i < meshes.Length; i++)
+                    meshes[i].Dispose();
+            }
+        }
+
         [Test]
         public void EmptyMesh_GivesZeros()
         {
