@@ -8,7 +8,7 @@ namespace RealtimeDestruction.Benchmarks
 {
     /// <summary>
     /// <see cref="FractureOperation"/> scheduled on the job system and completed, reused between iterations
-    /// (its buffers stay warm, as a pooled operation's do in a game), with the default settings: impact at
+    /// (its buffers stay warm, as they do for any operation kept for reuse), with the default settings: impact at
     /// the top centre, four-way split, caps. Generations 5 and 6 give up to 32 and 64 pieces before islands.
     /// Set BENCH_ALL_CORES=1 so the job workers get both cores.
     /// </summary>
@@ -39,8 +39,19 @@ namespace RealtimeDestruction.Benchmarks
             Fracture();
         }
 
-        [Benchmark]
+        /// <summary>Read in place (<see cref="FractureOperation.CompleteInPlace"/>), as the Destructible component
+        /// does: no copy of the pieces, no fresh memory.</summary>
+        [Benchmark(Baseline = true)]
         public int Fracture()
+        {
+            m_Operation.Schedule(m_Input, m_Settings);
+            return m_Operation.CompleteInPlace().Count;
+        }
+
+        /// <summary>The result taken by the caller (<c>Complete(Allocator.Persistent)</c>) and disposed: its buffers
+        /// are new memory every time.</summary>
+        [Benchmark]
+        public int FractureTaken()
         {
             m_Operation.Schedule(m_Input, m_Settings);
             var result = m_Operation.Complete(Allocator.Persistent);

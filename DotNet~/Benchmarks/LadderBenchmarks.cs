@@ -82,15 +82,13 @@ namespace RealtimeDestruction.Benchmarks
             return result.CapTriangleCount;
         }
 
-        /// <summary>A whole fracture, 5 generations, islands and mass properties included; returns the pieces.</summary>
+        /// <summary>A whole fracture, 5 generations, islands and mass properties included, read in place as the
+        /// Destructible component reads it; returns the pieces.</summary>
         [Benchmark]
         public int Fracture32()
         {
             m_Operation.Schedule(m_Input, m_Settings);
-            var result = m_Operation.Complete(Allocator.Persistent);
-            int count = result.Count;
-            result.Dispose();
-            return count;
+            return m_Operation.CompleteInPlace().Count;
         }
 
         [GlobalCleanup(Target = nameof(OneCut))]

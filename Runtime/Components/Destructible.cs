@@ -215,8 +215,9 @@ namespace RealtimeDestruction
             {
                 if (m_State == State.Fracturing && m_Operation.IsCompleted)
                 {
-                    FractureResult result = m_Operation.Complete(Allocator.Persistent);
-                    ReleaseOperation();
+                    // Read in place (no copy of the pieces): the fragments take what they need before the
+                    // operation and its buffers are released.
+                    FractureResult result = m_Operation.CompleteInPlace();
                     try
                     {
                         if (!Prepare(result))
@@ -224,7 +225,7 @@ namespace RealtimeDestruction
                     }
                     finally
                     {
-                        result.Dispose();
+                        ReleaseOperation();
                     }
                     m_Batch.ScheduleBake();
                     m_State = State.Baking;

@@ -7,7 +7,8 @@ namespace RealtimeDestruction.Core
     /// <summary>
     /// Output of <see cref="Fracture"/>: piece i is mesh i of <see cref="Meshes"/> and entry i of
     /// <see cref="Pieces"/>. Every piece has the input's submeshes plus one interior submesh, the last, holding
-    /// the caps. Owned by the caller, who disposes it.
+    /// the caps. Owned by the caller, who disposes it, unless it is borrowed
+    /// (<see cref="FractureOperation.CompleteInPlace"/>): then the operation owns it and disposing it does nothing.
     /// </summary>
     public struct FractureResult : IDisposable
     {
@@ -16,18 +17,28 @@ namespace RealtimeDestruction.Core
         public MeshBatch Meshes;
         public NativeList<FracturePiece> Pieces;
 
+        bool m_Borrowed;
+
         public int Count => Pieces.IsCreated ? Pieces.Length : 0;
         public bool IsCreated => Pieces.IsCreated;
+
+        /// <summary>True for a view of an operation's own buffers, which only the operation frees.</summary>
+        public bool IsBorrowed => m_Borrowed;
+
+        internal void MarkBorrowed() => m_Borrowed = true;
 
         public FractureResult(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Status = CutStatus.Cut;
+            m_Borrowed = false;
             Meshes = new MeshBatch(layout, 64, 64, allocator);
             Pieces = new NativeList<FracturePiece>(8, allocator);
         }
 
         public void Dispose()
         {
+            if (m_Borrowed)
+                return;
             Meshes.Dispose();
             if (Pieces.IsCreated) Pieces.Dispose();
         }

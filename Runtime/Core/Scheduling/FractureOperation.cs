@@ -88,6 +88,27 @@ namespace RealtimeDestruction.Core
             return result;
         }
 
+        /// <summary>
+        /// Waits for the fracture (if it is still running) and returns its pieces in place, in the operation's own
+        /// buffers: no copy and no allocation, so a reused operation fractures without touching fresh memory. The
+        /// result stays valid until this operation is scheduled, run or disposed again, or its result is taken by
+        /// <see cref="Complete(AllocatorManager.AllocatorHandle)"/>; it is read-only, and its
+        /// <see cref="FractureResult.Dispose"/> does nothing (<see cref="FractureResult.IsBorrowed"/>).
+        /// </summary>
+        public FractureResult CompleteInPlace()
+        {
+            if (m_Disposed)
+                throw new ObjectDisposedException(nameof(FractureOperation));
+            if (!m_Gathered.IsCreated)
+                throw new InvalidOperationException("Nothing was scheduled, or the result was already taken.");
+            m_Handle.Complete();
+            m_Pending = false;
+            FractureResult result = m_Gathered;
+            result.Status = (CutStatus)m_Status[0];
+            result.MarkBorrowed();
+            return result;
+        }
+
         void Build(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn, bool schedule)
         {
             if (m_Disposed)

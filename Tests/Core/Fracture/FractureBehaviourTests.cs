@@ -45,6 +45,72 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             }
         }
 
+        // The job graph's result does not depend on how many workers run it (0: the main thread alone, as in a
+        // WebGL build), nor on the synchronous path.
+        [Test]
+        public void AnyWorkerCount_GivesTheSamePiecesAsRun([Values(0, 1, 3)] int workers)
+        {
+            var bunnyLike = TorusShape.Create(1f, 0.4f, 48, 24, Allocator.Persistent);
+            var settings = FractureInvariantTests.SettingsFor(bunnyLike, 6, 4u);
+            var run = RealtimeDestruction.Core.Fracture.Run(bunnyLike, settings, Allocator.Persistent);
+            int before = Unity.Jobs.LowLevel.Unsafe.JobsUtility.JobWorkerCount;
+            var operation = new FractureOperation();
+            try
+            {
+                Unity.Jobs.LowLevel.Unsafe.JobsUtility.JobWorkerCount = workers;
+                for (int repeat = 0; repeat < 2; repeat++)
+                {
+                    operation.Schedule(bunnyLike, settings);
+                    AssertIdentical(run, operation.CompleteInPlace());
+                }
+            }
+            finally
+            {
+                Unity.Jobs.LowLevel.Unsafe.JobsUtility.JobWorkerCount = before;
+                operation.Dispose();
+                run.Dispose();
+                bunnyLike.Dispose();
+            }
+        }
+
+        // In place, the result is the operation's: the same pieces as a taken result, a Dispose that frees nothing,
+        // and a reused operation whose next fracture is as if it were new.
+        [Test]
+        public void CompleteInPlace_GivesTheSamePieces_AndItsDisposeFreesNothing()
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var first = FractureInvariantTests.SettingsFor(sphere, 4, 2u);
+            var second = FractureInvariantTests.SettingsFor(sphere, 5, 3u);
+            var expectedFirst = RealtimeDestruction.Core.Fracture.Run(sphere, first, Allocator.Persistent);
+            var expectedSecond = RealtimeDestruction.Core.Fracture.Run(sphere, second, Allocator.Persistent);
+            var operation = new FractureOperation();
+            try
+            {
+                FractureResult borrowed = operation.Run(sphere, first).CompleteInPlace();
+                Assert.That(borrowed.IsBorrowed, Is.True);
+                Assert.That(expectedFirst.IsBorrowed, Is.False);
+                AssertIdentical(expectedFirst, borrowed);
+                borrowed.Dispose();
+                Assert.That(operation.CompleteInPlace().Meshes.Positions.IsCreated, Is.True, "still the operation's");
+                AssertIdentical(expectedFirst, operation.CompleteInPlace());
+
+                operation.Schedule(sphere, second);
+                AssertIdentical(expectedSecond, operation.CompleteInPlace());
+                FractureResult taken = operation.Complete(Allocator.Persistent);
+                Assert.That(taken.IsBorrowed, Is.False);
+                AssertIdentical(expectedSecond, taken);
+                taken.Dispose();
+                Assert.That(() => operation.CompleteInPlace(), Throws.InvalidOperationException, "taken");
+            }
+            finally
+            {
+                operation.Dispose();
+                expectedFirst.Dispose();
+                expectedSecond.Dispose();
+                sphere.Dispose();
+            }
+        }
+
         [Test]
         public void SameSeed_SamePieces_OtherSeed_OtherPieces()
         {
