@@ -181,8 +181,10 @@ namespace RealtimeDestruction.Core
                     Sizes = m_Sizes,
                     SizesIndex = s,
                 };
-                m_MassHandles[s] = Go(mass, JobHandle.CombineDependencies(m_Handles[slot], closedHandle), schedule);
-                allMass = JobHandle.CombineDependencies(allMass, m_MassHandles[s]);
+                // On the synchronous path every job has already run: there is nothing to combine.
+                m_MassHandles[s] = Go(mass, schedule ? JobHandle.CombineDependencies(m_Handles[slot], closedHandle) : default, schedule);
+                if (schedule)
+                    allMass = JobHandle.CombineDependencies(allMass, m_MassHandles[s]);
             }
             JobHandle previous = allMass;
             for (int s = 0; s < finalJobs; s++)

@@ -90,6 +90,46 @@ namespace RealtimeDestruction.Tests.DotNet.Fracture
             Assert.That(live, Is.LessThanOrEqualTo(2 * (5 + 1)), "only (a header and a buffer per list) the handed-over result's buffers are new:\n" + what);
         }
 
+        // Read in place, a warm operation's fracture allocates no native memory at all: not even a result.
+        [Test]
+        public void ReusedOperation_ReadInPlace_AllocatesNoNativeMemoryOnceWarm()
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var operation = new FractureOperation();
+            for (int i = 0; i < 2; i++)
+                operation.Run(sphere, Settings(sphere)).CompleteInPlace();
+            UnityStandIns.NativeLeakTracker.CaptureStackTraces = true;
+            int mark = UnityStandIns.NativeLeakTracker.Mark();
+            operation.Schedule(sphere, Settings(sphere));
+            int pieces = operation.CompleteInPlace().Count;
+            int made = UnityStandIns.NativeLeakTracker.Mark() - mark; // one sequence number per allocation
+            string what = string.Join("\n", UnityStandIns.NativeLeakTracker.LiveSince(mark));
+            operation.Dispose();
+            sphere.Dispose();
+            Assert.That(pieces, Is.GreaterThan(8));
+            Assert.That(made, Is.EqualTo(0), "native allocations during a warm fracture:\n" + what);
+        }
+
+        // The package's own code allocates no managed memory per fracture once warm: on the synchronous path
+        // (no stand-in job records), counted by the GC for this thread.
+        [Test]
+        public void ReusedOperation_Run_AllocatesNoManagedMemoryOnceWarm()
+        {
+            var sphere = UvSphereShape.Create(1f, 24, 12, Allocator.Persistent);
+            var operation = new FractureOperation();
+            var settings = Settings(sphere);
+            for (int i = 0; i < 3; i++)
+                operation.Run(sphere, settings).CompleteInPlace();
+            long before = System.GC.GetAllocatedBytesForCurrentThread();
+            operation.Run(sphere, settings);
+            int pieces = operation.CompleteInPlace().Count;
+            long allocated = System.GC.GetAllocatedBytesForCurrentThread() - before;
+            operation.Dispose();
+            sphere.Dispose();
+            Assert.That(pieces, Is.GreaterThan(8));
+            Assert.That(allocated, Is.EqualTo(0), "managed bytes allocated by a warm synchronous fracture");
+        }
+
         [Test]
         public void DisposingWithoutCompleting_WaitsAndFreesEverything()
         {
