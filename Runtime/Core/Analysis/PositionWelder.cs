@@ -101,7 +101,7 @@ namespace RealtimeDestruction.Core
                    math.abs(p.z) < float.PositiveInfinity;
         }
 
-        static uint HashExact(float3 p)
+        internal static uint HashExact(float3 p)
         {
             // +0 turns -0 into +0, so positions that compare equal hash alike.
             uint x = math.asuint(p.x + 0f);

@@ -199,17 +199,6 @@ namespace RealtimeDestruction.Core
                 Link(parent, a, b);
         }
 
-        static uint Hash(float3 p)
-        {
-            // Adding +0 turns -0 into +0, so positions that compare equal hash alike.
-            uint3 u = math.asuint(p + 0f);
-            uint h = u.x * 0x8DA6B343u ^ u.y * 0xD8163841u ^ u.z * 0xCB1AB31Fu;
-            h ^= h >> 15;
-            h *= 0x2C1B3C6Du;
-            h ^= h >> 12;
-            return h;
-        }
-
         // Labels the parts, numbered by first triangle, and returns their count. Two steps:
         // 1. a union-find over vertex indices joins the corners of every triangle (no hashing);
         // 2. sets that share an exact position (UV seams, the cap against the sides) are joined through a hash
@@ -289,44 +278,35 @@ namespace RealtimeDestruction.Core
             {
                 if (inLargest[v] != 0)
                     continue;
-                float3 p = positions[v];
-                int slot = (int)(Hash(p) & (uint)mask);
-                while (true)
-                {
-                    int j = table[slot];
-                    if (j < 0)
-                    {
-                        table[slot] = v;
-                        break;
-                    }
-                    float3 q = positions[j];
-                    if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    {
-                        Union(parent, j, v);
-                        break;
-                    }
-                    slot = (slot + 1) & mask;
-                }
+                int same = Probe(table, mask, positions, positions[v], out int slot);
+                if (same < 0)
+                    table[slot] = v;
+                else
+                    Union(parent, same, v);
             }
             for (int v = 0; v < vertexCount; v++)
             {
                 if (inLargest[v] == 0)
                     continue;
-                float3 p = positions[v];
-                int slot = (int)(Hash(p) & (uint)mask);
-                while (true)
-                {
-                    int j = table[slot];
-                    if (j < 0)
-                        break;
-                    float3 q = positions[j];
-                    if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    {
-                        Union(parent, j, v);
-                        break;
-                    }
-                    slot = (slot + 1) & mask;
-                }
+                int same = Probe(table, mask, positions, positions[v], out _);
+                if (same >= 0)
+                    Union(parent, same, v);
+            }
+        }
+
+        // The vertex in the table at exactly p's position, or -1, with slot the empty slot where p would go.
+        static int Probe(int* table, int mask, float3* positions, float3 p, out int slot)
+        {
+            slot = (int)(PositionWelder.HashExact(p) & (uint)mask);
+            while (true)
+            {
+                int j = table[slot];
+                if (j < 0)
+                    return -1;
+                float3 q = positions[j];
+                if (q.x == p.x && q.y == p.y && q.z == p.z)
+                    return j;
+                slot = (slot + 1) & mask;
             }
         }
 
