@@ -18,41 +18,58 @@ namespace RealtimeDestruction.Core
         static ulong Directed(int a, int b) => ((ulong)(uint)a << 32) | (uint)b;
 
         /// <summary>Flips among triangles [<paramref name="first"/>, end) of <paramref name="triangles"/>
-        /// (counter-clockwise in the frame where <paramref name="sign"/> folds the winding).</summary>
+        /// (counter-clockwise in the frame where <paramref name="sign"/> folds the winding). The hash map only
+        /// builds the triangles' adjacency; flips then update it in place, in constant time each.</summary>
         public static void Improve(NativeList<int3> triangles, int first, float2* p, double sign, ref EdgeMap edges,
-            ref NativeList<int> stack)
+            ref NativeList<int> stack, ref NativeList<int3> neighbours)
         {
             int count = triangles.Length - first;
             if (count < 2)
                 return;
             int3* t = triangles.GetUnsafePtr() + first;
+
+            // Directed edge -> its triangle; an edge two triangles claim in the same direction (a degenerate
+            // triangulation) is marked -2, so neither side of it is ever flipped.
             edges.Reset(count * 3);
             for (int i = 0; i < count; i++)
             {
-                edges.GetOrAdd(Directed(t[i].x, t[i].y), i, out _);
-                edges.GetOrAdd(Directed(t[i].y, t[i].z), i, out _);
-                edges.GetOrAdd(Directed(t[i].z, t[i].x), i, out _);
+                Claim(ref edges, t[i].x, t[i].y, i);
+                Claim(ref edges, t[i].y, t[i].z, i);
+                Claim(ref edges, t[i].z, t[i].x, i);
             }
+            // neighbours[i]: the triangle across edges (x, y), (y, z) and (z, x) of triangle i, or -1.
+            neighbours.ResizeUninitialized(count);
+            int3* n = neighbours.GetUnsafePtr();
+            for (int i = 0; i < count; i++)
+                n[i] = new int3(Across(ref edges, t[i].x, t[i].y, i), Across(ref edges, t[i].y, t[i].z, i),
+                    Across(ref edges, t[i].z, t[i].x, i));
+
+            // Entries (triangle, u, v): the directed edge u -> v of that triangle, to test.
             stack.Clear();
             for (int i = 0; i < count; i++)
             {
-                stack.Add(t[i].x); stack.Add(t[i].y);
-                stack.Add(t[i].y); stack.Add(t[i].z);
-                stack.Add(t[i].z); stack.Add(t[i].x);
+                Push(ref stack, i, t[i].x, t[i].y);
+                Push(ref stack, i, t[i].y, t[i].z);
+                Push(ref stack, i, t[i].z, t[i].x);
             }
             int budget = 16 * count + 64;
-            while (stack.Length >= 2 && budget-- > 0)
+            while (stack.Length >= 3 && budget-- > 0)
             {
-                int v = stack[stack.Length - 1];
-                int u = stack[stack.Length - 2];
-                stack.ResizeUninitialized(stack.Length - 2);
-                if (!edges.TryGetValue(Directed(u, v), out int t1) || t1 < 0)
+                int top = stack.Length - 3;
+                int t1 = stack[top], u = stack[top + 1], v = stack[top + 2];
+                stack.ResizeUninitialized(top);
+                int k1 = Slot(t[t1], u, v);
+                if (k1 < 0)
+                    continue; // flipped away since it was pushed
+                int t2 = At(n[t1], k1);
+                if (t2 < 0)
+                    continue; // a boundary edge
+                int k2 = Slot(t[t2], v, u);
+                if (k2 < 0)
                     continue;
-                if (!edges.TryGetValue(Directed(v, u), out int t2) || t2 < 0)
-                    continue;
-                int w = Opposite(t[t1], u, v);
-                int x = Opposite(t[t2], v, u);
-                if (w < 0 || x < 0 || w == x)
+                int w = At(t[t1], (k1 + 2) % 3);
+                int x = At(t[t2], (k2 + 2) % 3);
+                if (w == x)
                     continue;
                 float2 pu = F(p, u, sign), pv = F(p, v, sign), pw = F(p, w, sign), px = F(p, x, sign);
                 // Convex quad u, x, v, w (counter-clockwise): the new diagonal w-x must split it into two
@@ -61,30 +78,67 @@ namespace RealtimeDestruction.Core
                     continue;
                 if (InCircle(pu, pv, pw, px) <= 0)
                     continue;
+                // Before: t1 = (u, v, w), t2 = (v, u, x); after: t1 = (u, x, w), t2 = (x, v, w).
+                int acrossVW = At(n[t1], (k1 + 1) % 3), acrossWU = At(n[t1], (k1 + 2) % 3);
+                int acrossUX = At(n[t2], (k2 + 1) % 3), acrossXV = At(n[t2], (k2 + 2) % 3);
                 t[t1] = new int3(u, x, w);
+                n[t1] = new int3(acrossUX, t2, acrossWU);
                 t[t2] = new int3(x, v, w);
-                edges.Set(Directed(u, v), -1);
-                edges.Set(Directed(v, u), -1);
-                edges.Set(Directed(u, x), t1);
-                edges.Set(Directed(x, w), t1);
-                edges.Set(Directed(w, u), t1);
-                edges.Set(Directed(x, v), t2);
-                edges.Set(Directed(v, w), t2);
-                edges.Set(Directed(w, x), t2);
-                stack.Add(u); stack.Add(x);
-                stack.Add(x); stack.Add(v);
-                stack.Add(v); stack.Add(w);
-                stack.Add(w); stack.Add(u);
+                n[t2] = new int3(acrossXV, acrossVW, t1);
+                if (acrossUX >= 0)
+                    SetAcross(t, n, acrossUX, x, u, t1);
+                if (acrossVW >= 0)
+                    SetAcross(t, n, acrossVW, w, v, t2);
+                Push(ref stack, t1, u, x);
+                Push(ref stack, t2, x, v);
+                Push(ref stack, t2, v, w);
+                Push(ref stack, t1, w, u);
             }
         }
 
-        static int Opposite(int3 tri, int a, int b)
+        static void Claim(ref EdgeMap edges, int a, int b, int triangle)
         {
-            if (tri.x == a && tri.y == b) return tri.z;
-            if (tri.y == a && tri.z == b) return tri.x;
-            if (tri.z == a && tri.x == b) return tri.y;
+            edges.GetOrAdd(Directed(a, b), triangle, out bool added);
+            if (!added)
+                edges.Set(Directed(a, b), -2);
+        }
+
+        // The triangle across edge a -> b of triangle i (the one holding b -> a), or -1 when there is none or
+        // either direction is claimed twice.
+        static int Across(ref EdgeMap edges, int a, int b, int i)
+        {
+            if (!edges.TryGetValue(Directed(a, b), out int self) || self != i)
+                return -1;
+            if (!edges.TryGetValue(Directed(b, a), out int other) || other < 0)
+                return -1;
+            return other;
+        }
+
+        static void Push(ref NativeList<int> stack, int triangle, int u, int v)
+        {
+            stack.Add(triangle);
+            stack.Add(u);
+            stack.Add(v);
+        }
+
+        // Which edge of tri runs a -> b: 0 for (x, y), 1 for (y, z), 2 for (z, x); -1 for none.
+        static int Slot(int3 tri, int a, int b)
+        {
+            if (tri.x == a && tri.y == b) return 0;
+            if (tri.y == a && tri.z == b) return 1;
+            if (tri.z == a && tri.x == b) return 2;
             return -1;
         }
+
+        static void SetAcross(int3* t, int3* n, int triangle, int a, int b, int value)
+        {
+            int k = Slot(t[triangle], a, b);
+            if (k == 0) n[triangle].x = value;
+            else if (k == 1) n[triangle].y = value;
+            else if (k == 2) n[triangle].z = value;
+        }
+
+        static int At(int3 v, int k) => k == 0 ? v.x : k == 1 ? v.y : v.z;
 
         static float2 F(float2* p, int i, double sign)
         {

@@ -37,6 +37,7 @@ namespace RealtimeDestruction.Core
         // Edge flips after ear clipping.
         public EdgeMap FlipEdges;
         public NativeList<int> FlipStack;
+        public NativeList<int3> FlipNeighbours;
 
         public CapScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -63,6 +64,7 @@ namespace RealtimeDestruction.Core
             Pending = new NativeList<int3>(16, allocator);
             FlipEdges = new EdgeMap(64, allocator);
             FlipStack = new NativeList<int>(64, allocator);
+            FlipNeighbours = new NativeList<int3>(64, allocator);
         }
 
         public void Dispose()
@@ -90,6 +92,7 @@ namespace RealtimeDestruction.Core
             Pending.Dispose();
             FlipEdges.Dispose();
             FlipStack.Dispose();
+            FlipNeighbours.Dispose();
         }
     }
 }

@@ -95,7 +95,8 @@ namespace RealtimeDestruction.Core
                 }
                 int firstTriangle = triangles.Length;
                 if (EarClip(ref cap, l, points2.GetUnsafePtr(), triangles, sign, areaEpsilon))
-                    CapEdgeFlipper.Improve(triangles, firstTriangle, points2.GetUnsafePtr(), sign, ref cap.FlipEdges, ref cap.FlipStack);
+                    CapEdgeFlipper.Improve(triangles, firstTriangle, points2.GetUnsafePtr(), sign, ref cap.FlipEdges, ref cap.FlipStack,
+                        ref cap.FlipNeighbours);
                 else
                     counts.Uncapped++;
             }
