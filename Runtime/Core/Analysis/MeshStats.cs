@@ -138,31 +138,10 @@ namespace RealtimeDestruction.Core
         public static EdgeReport AnalyzeEdges(float3* positions, int vertexCount, int* indices, int indexCount,
             float weldTolerance, AllocatorManager.AllocatorHandle scratchAllocator)
         {
-            var report = new EdgeReport { WeldTolerance = weldTolerance, TriangleCount = indexCount / 3 };
-            if (vertexCount <= 0)
-            {
-                report.InvalidTriangles = report.TriangleCount;
-                return report;
-            }
-
-            var idList = new NativeList<int>(vertexCount, scratchAllocator);
-            idList.ResizeUninitialized(vertexCount);
-            int* ids = (int*)idList.GetUnsafePtr();
-            int welded = PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, scratchAllocator);
-            int triangles = report.TriangleCount;
-            var startList = new NativeList<int>(welded + 1, scratchAllocator);
-            var entryList = new NativeList<int>(math.max(1, 3 * triangles), scratchAllocator);
-            var stampList = new NativeList<int>(welded, scratchAllocator);
-            var useList = new NativeList<int2>(welded, scratchAllocator);
-            var componentList = new NativeList<int>(welded, scratchAllocator);
-            CountEdges(vertexCount, indices, ids, welded, ref startList, ref entryList, ref stampList, ref useList,
-                ref componentList, ref report);
-            idList.Dispose();
-            startList.Dispose();
-            entryList.Dispose();
-            stampList.Dispose();
-            useList.Dispose();
-            componentList.Dispose();
+            var scratch = new EdgeAnalysisScratch(scratchAllocator);
+            EdgeReport report = Analyze(positions, vertexCount, indices, indexCount, weldTolerance, scratchAllocator,
+                ref scratch);
+            scratch.Dispose();
             return report;
         }
 
@@ -175,8 +154,16 @@ namespace RealtimeDestruction.Core
         {
             if (!mesh.IsCreated)
                 return new EdgeReport();
-            int vertexCount = mesh.VertexCount;
-            var report = new EdgeReport { TriangleCount = mesh.IndexCount / 3 };
+            return Analyze((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount,
+                (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), mesh.IndexCount, 0f, Allocator.None, ref scratch);
+        }
+
+        // The analysis in scratch's buffers (resized as needed); a positive tolerance's weld takes its working
+        // memory from toleranceAllocator, the exact weld from the scratch.
+        static EdgeReport Analyze(float3* positions, int vertexCount, int* indices, int indexCount, float weldTolerance,
+            AllocatorManager.AllocatorHandle toleranceAllocator, ref EdgeAnalysisScratch scratch)
+        {
+            var report = new EdgeReport { WeldTolerance = weldTolerance, TriangleCount = indexCount / 3 };
             if (vertexCount <= 0)
             {
                 report.InvalidTriangles = report.TriangleCount;
@@ -184,33 +171,31 @@ namespace RealtimeDestruction.Core
             }
             scratch.Ids.ResizeUninitialized(vertexCount);
             int* ids = (int*)scratch.Ids.GetUnsafePtr();
-            int welded = PositionWelder.WeldExact((float3*)mesh.Positions.GetUnsafeReadOnlyPtr(), vertexCount, ids,
-                ref scratch.WeldTable);
-            CountEdges(vertexCount, (int*)mesh.Indices.GetUnsafeReadOnlyPtr(), ids, welded, ref scratch.Start,
-                ref scratch.Entries, ref scratch.Stamp, ref scratch.Uses, ref scratch.Components, ref report);
+            int welded = weldTolerance > 0f
+                ? PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, toleranceAllocator)
+                : PositionWelder.WeldExact(positions, vertexCount, ids, ref scratch.WeldTable);
+            CountEdges(vertexCount, indices, ids, welded, ref scratch, ref report);
             return report;
         }
 
-        // Counts edge uses and components over welded ids (one per vertex, welded distinct), into the given lists,
-        // which it resizes.
-        static void CountEdges(int vertexCount, int* indices, int* ids, int welded, ref NativeList<int> startList,
-            ref NativeList<int> entryList, ref NativeList<int> stampList, ref NativeList<int2> useList,
-            ref NativeList<int> componentList, ref EdgeReport report)
+        // Counts edge uses and components over welded ids (one per vertex, welded distinct) in scratch's lists.
+        static void CountEdges(int vertexCount, int* indices, int* ids, int welded, ref EdgeAnalysisScratch scratch,
+            ref EdgeReport report)
         {
             report.WeldedVertexCount = welded;
             // Edges are bucketed by their smaller welded id (a counting sort, linear), then each bucket is scanned
             // with per-id scratch: no hash table, and memory proportional to the mesh.
             int triangles = report.TriangleCount;
-            startList.ResizeUninitialized(welded + 1);
-            entryList.ResizeUninitialized(math.max(1, 3 * triangles));
-            stampList.ResizeUninitialized(welded);
-            useList.ResizeUninitialized(welded);
-            componentList.ResizeUninitialized(welded);
-            int* start = (int*)startList.GetUnsafePtr();
-            int* entries = (int*)entryList.GetUnsafePtr();
-            int* stamp = (int*)stampList.GetUnsafePtr();
-            int2* uses = (int2*)useList.GetUnsafePtr(); // x: uses low->high, y: high->low
-            int* parent = (int*)componentList.GetUnsafePtr();
+            scratch.Start.ResizeUninitialized(welded + 1);
+            scratch.Entries.ResizeUninitialized(math.max(1, 3 * triangles));
+            scratch.Stamp.ResizeUninitialized(welded);
+            scratch.Uses.ResizeUninitialized(welded);
+            scratch.Components.ResizeUninitialized(welded);
+            int* start = (int*)scratch.Start.GetUnsafePtr();
+            int* entries = (int*)scratch.Entries.GetUnsafePtr();
+            int* stamp = (int*)scratch.Stamp.GetUnsafePtr();
+            int2* uses = (int2*)scratch.Uses.GetUnsafePtr(); // x: uses low->high, y: high->low
+            int* parent = (int*)scratch.Components.GetUnsafePtr();
             UnsafeUtility.MemClear(start, (long)(welded + 1) * sizeof(int));
             UnsafeUtility.MemSet(stamp, 0xFF, (long)welded * sizeof(int));
             // parent[w] = -1 marks a welded position no counted triangle uses.

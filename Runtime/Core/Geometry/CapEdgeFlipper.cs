@@ -147,7 +147,7 @@ namespace RealtimeDestruction.Core
         }
 
         // Positive when d lies inside the circle through the counter-clockwise triangle (a, b, c).
-        static double InCircle(float2 a, float2 b, float2 c, float2 d)
+        internal static double InCircle(float2 a, float2 b, float2 c, float2 d)
         {
             double adx = (double)a.x - d.x, ady = (double)a.y - d.y;
             double bdx = (double)b.x - d.x, bdy = (double)b.y - d.y;

@@ -30,7 +30,6 @@ namespace RealtimeDestruction.Core
         NativeArray<int> m_Status;
         NativeArray<int> m_InputClosed;
         NativeArray<int> m_Sizes;
-        JobHandle[] m_MassHandles = new JobHandle[0];
         JobHandle m_Handle;
         bool m_Pending;
         bool m_Disposed;
@@ -62,13 +61,7 @@ namespace RealtimeDestruction.Core
         /// </summary>
         public FractureResult Complete(AllocatorManager.AllocatorHandle allocator)
         {
-            if (m_Disposed)
-                throw new ObjectDisposedException(nameof(FractureOperation));
-            if (!m_Gathered.IsCreated)
-                throw new InvalidOperationException("Nothing was scheduled, or the result was already taken.");
-            m_Handle.Complete();
-            m_Pending = false;
-            var status = (CutStatus)m_Status[0];
+            CutStatus status = Finish();
             FractureResult result;
             if (allocator.ToAllocator == Allocator.Persistent)
             {
@@ -97,16 +90,23 @@ namespace RealtimeDestruction.Core
         /// </summary>
         public FractureResult CompleteInPlace()
         {
+            CutStatus status = Finish();
+            FractureResult result = m_Gathered;
+            result.Status = status;
+            result.MarkBorrowed();
+            return result;
+        }
+
+        // Waits for the jobs of a fracture whose result is still here; returns its status.
+        CutStatus Finish()
+        {
             if (m_Disposed)
                 throw new ObjectDisposedException(nameof(FractureOperation));
             if (!m_Gathered.IsCreated)
                 throw new InvalidOperationException("Nothing was scheduled, or the result was already taken.");
             m_Handle.Complete();
             m_Pending = false;
-            FractureResult result = m_Gathered;
-            result.Status = (CutStatus)m_Status[0];
-            result.MarkBorrowed();
-            return result;
+            return (CutStatus)m_Status[0];
         }
 
         void Build(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn, bool schedule)
@@ -171,7 +171,7 @@ namespace RealtimeDestruction.Core
             JobHandle allMass = default;
             for (int s = 0; s < finalJobs; s++)
             {
-                int slot = generations == 0 ? 0 : SlotIndex(generations, s);
+                int slot = FinalSlot(generations, s);
                 var mass = new FractureMassJob
                 {
                     Meshes = m_Slots[slot].Meshes,
@@ -181,15 +181,13 @@ namespace RealtimeDestruction.Core
                     Sizes = m_Sizes,
                     SizesIndex = s,
                 };
-                // On the synchronous path every job has already run: there is nothing to combine.
-                m_MassHandles[s] = Go(mass, schedule ? JobHandle.CombineDependencies(m_Handles[slot], closedHandle) : default, schedule);
-                if (schedule)
-                    allMass = JobHandle.CombineDependencies(allMass, m_MassHandles[s]);
+                JobHandle massHandle = Go(mass, Both(m_Handles[slot], closedHandle, schedule), schedule);
+                allMass = Both(allMass, massHandle, schedule);
             }
             JobHandle previous = allMass;
             for (int s = 0; s < finalJobs; s++)
             {
-                int slot = generations == 0 ? 0 : SlotIndex(generations, s);
+                int slot = FinalSlot(generations, s);
                 var append = new FractureAppendJob
                 {
                     Source = m_Slots[slot].Meshes,
@@ -200,7 +198,7 @@ namespace RealtimeDestruction.Core
                     Meshes = m_Gathered.Meshes,
                     Pieces = m_Gathered.Pieces,
                 };
-                previous = schedule ? append.Schedule(previous) : Ran(append);
+                previous = Go(append, previous, schedule);
             }
             m_Handle = previous;
             m_Pending = schedule;
@@ -216,11 +214,12 @@ namespace RealtimeDestruction.Core
             return default;
         }
 
-        static JobHandle Ran(FractureAppendJob job)
-        {
-            job.Run();
-            return default;
-        }
+        // On the synchronous path every job has already run: there is nothing to combine.
+        static JobHandle Both(JobHandle a, JobHandle b, bool schedule) =>
+            schedule ? JobHandle.CombineDependencies(a, b) : default;
+
+        // The slot of the last generation's job s (the root when there are no generations).
+        static int FinalSlot(int generations, int job) => generations == 0 ? 0 : SlotIndex(generations, job);
 
         // Slot 0 is the root; generation g's 2^(g-1) slots follow those of generation g - 1.
         static int SlotIndex(int generation, int job) => (1 << (generation - 1)) + job;
@@ -265,7 +264,6 @@ namespace RealtimeDestruction.Core
             {
                 if (m_Sizes.IsCreated) m_Sizes.Dispose();
                 m_Sizes = new NativeArray<int>(sizes, k_Allocator);
-                m_MassHandles = new JobHandle[workspaces];
             }
             if (!m_Status.IsCreated)
                 m_Status = new NativeArray<int>(1, k_Allocator);

@@ -32,17 +32,9 @@ namespace RealtimeDestruction.Tests.Core.Geometry
                 fan.Add(new int3(0, i, i + 1));
         }
 
-        static double Orient(float2 a, float2 b, float2 c) =>
-            ((double)b.x - a.x) * ((double)c.y - a.y) - ((double)b.y - a.y) * ((double)c.x - a.x);
+        static double Orient(float2 a, float2 b, float2 c) => CapTriangulator.Orient(a, b, c);
 
-        static double InCircle(float2 a, float2 b, float2 c, float2 d)
-        {
-            double adx = (double)a.x - d.x, ady = (double)a.y - d.y;
-            double bdx = (double)b.x - d.x, bdy = (double)b.y - d.y;
-            double cdx = (double)c.x - d.x, cdy = (double)c.y - d.y;
-            double ad = adx * adx + ady * ady, bd = bdx * bdx + bdy * bdy, cd = cdx * cdx + cdy * cdy;
-            return adx * (bdy * cd - bd * cdy) - ady * (bdx * cd - bd * cdx) + ad * (bdx * cdy - bdy * cdx);
-        }
+        static double InCircle(float2 a, float2 b, float2 c, float2 d) => CapEdgeFlipper.InCircle(a, b, c, d);
 
         static double MinAngle(float2[] p, IEnumerable<int3> triangles)
         {
