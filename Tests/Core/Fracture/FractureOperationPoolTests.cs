@@ -134,6 +134,42 @@ namespace RealtimeDestruction.Tests.Core.Fracture
         }
 
         [Test]
+        public void MaxIdle_IsAtLeastZero_AndLoweringItKeepsExactlyTheNewBound()
+        {
+            var none = new FractureOperationPool(-3);
+            Assert.That(none.MaxIdle, Is.EqualTo(0), "a negative bound is zero");
+            FractureOperation returned = none.Rent();
+            none.Return(returned);
+            Assert.That(returned.IsDisposed, Is.True, "a pool of bound zero keeps nothing");
+            Assert.That(none.IdleCount, Is.EqualTo(0));
+            none.Dispose();
+
+            var pool = new FractureOperationPool(3);
+            try
+            {
+                Assert.That(pool.MaxIdle, Is.EqualTo(3));
+                FractureOperation a = pool.Rent(), b = pool.Rent(), c = pool.Rent();
+                pool.Return(a);
+                pool.Return(b);
+                pool.Return(c);
+                Assert.That(pool.IdleCount, Is.EqualTo(3), "up to the bound, all kept");
+                Assert.That(c.IsDisposed, Is.False);
+                pool.MaxIdle = 1;
+                Assert.That(pool.MaxIdle, Is.EqualTo(1));
+                Assert.That(pool.IdleCount, Is.EqualTo(1), "lowered to one: one stays");
+                int disposed = (a.IsDisposed ? 1 : 0) + (b.IsDisposed ? 1 : 0) + (c.IsDisposed ? 1 : 0);
+                Assert.That(disposed, Is.EqualTo(2));
+                pool.MaxIdle = -1;
+                Assert.That(pool.MaxIdle, Is.EqualTo(0));
+                Assert.That(pool.IdleCount, Is.EqualTo(0));
+            }
+            finally
+            {
+                pool.Dispose();
+            }
+        }
+
+        [Test]
         public void ClearAndDispose_FreeTheIdleOperations()
         {
             var pool = new FractureOperationPool();
