@@ -1,0 +1,221 @@
+// Boundaries of MeshStats' measures and MassPropertiesCalculator: an index equal to the vertex count is out of range
+// at every corner, one triangle is enough, submesh ranges are checked, the box fallback's exact values, the products
+// of inertia of an asymmetric solid, the reference point skipping an invalid first triangle, and the fallbacks for a
+// closed mesh of zero volume, for integrals beyond float range and for an empty mesh.
+using NUnit.Framework;
+using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Core.Fixtures;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Tests.Core.Analysis
+{
+    public unsafe class MassAndMeasureBoundaryTests
+    {
+        // The unit cube's 8 corners and a ninth, far point that no valid triangle uses: the measures are given a
+        // vertex count of 8, so a triangle naming vertex 8 is out of range, and reading it by mistake changes the sums.
+        static float3[] CubeAndFarPoint()
+        {
+            var positions = new float3[9];
+            for (int i = 0; i < 8; i++)
+                positions[i] = new float3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+            positions[8] = new float3(40f, -30f, 70f);
+            return positions;
+        }
+
+        static int[] CubeWithTriangle(int a, int b, int c)
+        {
+            int[] cube = ArrayMesh.CubeIndices;
+            var indices = new int[cube.Length + 3];
+            System.Array.Copy(cube, indices, cube.Length);
+            indices[cube.Length] = a;
+            indices[cube.Length + 1] = b;
+            indices[cube.Length + 2] = c;
+            return indices;
+        }
+
+        [Test]
+        public void IndexEqualToTheVertexCount_IsSkipped_AtEveryCorner([Values(0, 1, 2)] int corner)
+        {
+            var corners = new[] { 1, 2, 4 };
+            corners[corner] = 8;
+            int[] indices = CubeWithTriangle(corners[0], corners[1], corners[2]);
+            float3[] positions = CubeAndFarPoint();
+            fixed (float3* p = positions)
+            fixed (int* idx = indices)
+            {
+                Assert.That(MeshStats.SignedVolume(p, 8, idx, indices.Length), Is.EqualTo(1.0).Within(1e-12));
+                Assert.That(MeshStats.SurfaceArea(p, 8, idx, indices.Length), Is.EqualTo(6.0).Within(1e-12));
+                MassProperties m = MassPropertiesCalculator.FromSurface(p, 8, idx, indices.Length, 1f);
+                Assert.That(m.Volume, Is.EqualTo(1f).Within(1e-6f));
+                Assert.That(math.distance(m.CenterOfMass, new float3(0.5f)), Is.LessThan(1e-6f));
+            }
+        }
+
+        // The reference point of the integrals is the first valid triangle's corner: an invalid first triangle is
+        // skipped, and the result is the cube's.
+        [Test]
+        public void InvalidFirstTriangle_IsSkipped_ForTheReferencePointToo()
+        {
+            int[] cube = ArrayMesh.CubeIndices;
+            var indices = new int[cube.Length + 3];
+            indices[0] = 8;
+            indices[1] = 0;
+            indices[2] = 1;
+            System.Array.Copy(cube, 0, indices, 3, cube.Length);
+            float3[] positions = CubeAndFarPoint();
+            fixed (float3* p = positions)
+            fixed (int* idx = indices)
+            {
+                MassProperties m = MassPropertiesCalculator.FromSurface(p, 8, idx, indices.Length, 2f);
+                Assert.That(m.Volume, Is.EqualTo(1f).Within(1e-6f));
+                Assert.That(m.Mass, Is.EqualTo(2f).Within(1e-6f));
+                Assert.That(math.distance(m.CenterOfMass, new float3(0.5f)), Is.LessThan(1e-6f));
+                Assert.That(m.InertiaDiagonal.x, Is.EqualTo(2f / 6f).Within(1e-6f));
+            }
+        }
+
+        [Test]
+        public void OneTriangle_IsMeasured()
+        {
+            var triangle = ArrayMesh.Create(new[] { new float3(1f, 0f, 0f), new float3(0f, 2f, 0f), new float3(0f, 0f, 3f) },
+                new[] { 0, 1, 2 }, Allocator.Persistent);
+            try
+            {
+                // dot(a, cross(b, c)) / 6 = 1 * (2 * 3) / 6; the area is |cross(b - a, c - a)| / 2 = |(6, 3, 2)| / 2.
+                Assert.That(MeshStats.SignedVolume(triangle), Is.EqualTo(1.0).Within(1e-12));
+                Assert.That(MeshStats.SurfaceArea(triangle), Is.EqualTo(3.5).Within(1e-12));
+                Assert.That(MeshStats.SurfaceArea(triangle, 0), Is.EqualTo(3.5).Within(1e-12), "a submesh of one triangle");
+            }
+            finally
+            {
+                triangle.Dispose();
+            }
+            Assert.That(MeshStats.SignedVolume(default(MeshBuffers)), Is.EqualTo(0.0));
+            Assert.That(MeshStats.SurfaceArea(default(MeshBuffers)), Is.EqualTo(0.0));
+        }
+
+        [Test]
+        public void SubMeshArea_OfRangesOutsideTheIndices_IsZero()
+        {
+            MeshBuffers cube = ArrayMesh.Cube(new float3(1f), float3.zero, Allocator.Persistent);
+            try
+            {
+                cube.SubMeshes[0] = new SubMeshRange(-3, 6);
+                Assert.That(MeshStats.SurfaceArea(cube, 0), Is.EqualTo(0.0), "negative start");
+                cube.SubMeshes[0] = new SubMeshRange(30, 12);
+                Assert.That(MeshStats.SurfaceArea(cube, 0), Is.EqualTo(0.0), "past the end");
+                cube.SubMeshes[0] = new SubMeshRange(30, 6);
+                Assert.That(MeshStats.SurfaceArea(cube, 0), Is.EqualTo(1.0).Within(1e-12), "the last two triangles: one face");
+                Assert.That(MeshStats.SurfaceArea(cube, 1), Is.EqualTo(0.0), "no such submesh");
+                Assert.That(MeshStats.SurfaceArea(cube, -1), Is.EqualTo(0.0), "no such submesh");
+            }
+            finally
+            {
+                cube.Dispose();
+            }
+        }
+
+        [Test]
+        public void FromBox_OfAnUnequalBox_IsTheSolidBox()
+        {
+            var bounds = new Aabb(new float3(-1f, 0f, 2f), new float3(1f, 3f, 7f)); // 2 x 3 x 5
+            MassProperties m = MassPropertiesCalculator.FromBox(bounds, 2f);
+            Assert.That(m.IsFallback, Is.True);
+            Assert.That(m.Volume, Is.EqualTo(30f));
+            Assert.That(m.Mass, Is.EqualTo(60f));
+            Assert.That(m.CenterOfMass, Is.EqualTo(new float3(0f, 1.5f, 4.5f)));
+            Assert.That(m.InertiaDiagonal.x, Is.EqualTo(60f * (9f + 25f) / 12f).Within(1e-4f));
+            Assert.That(m.InertiaDiagonal.y, Is.EqualTo(60f * (25f + 4f) / 12f).Within(1e-4f));
+            Assert.That(m.InertiaDiagonal.z, Is.EqualTo(60f * (4f + 9f) / 12f).Within(1e-4f));
+            Assert.That(m.Inertia.c0.y + m.Inertia.c0.z + m.Inertia.c1.z, Is.EqualTo(0f));
+
+            MassProperties empty = MassPropertiesCalculator.FromBox(Aabb.Empty, 2f);
+            Assert.That(empty.IsFallback, Is.True);
+            Assert.That(empty.Volume + empty.Mass, Is.EqualTo(0f));
+        }
+
+        // The corner tetrahedron (0, x, y, z): volume 1/6, centre (1/4, 1/4, 1/4), and about its centre moments 1/80
+        // and every product of inertia 1/480 (the negated products: -integral of x y over the solid, + m xc yc).
+        [Test]
+        public void Tetrahedron_HasItsKnownInertiaTensor_WithEveryProduct()
+        {
+            var tetrahedron = ArrayMesh.Create(
+                new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f, 1f, 0f), new float3(0f, 0f, 1f) },
+                new[] { 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3 }, Allocator.Persistent);
+            try
+            {
+                MassProperties m = MassPropertiesCalculator.Compute(tetrahedron, 1f, 0f, Allocator.Persistent);
+                Assert.That(m.IsFallback, Is.False);
+                Assert.That(m.Volume, Is.EqualTo(1f / 6f).Within(1e-6f));
+                Assert.That(math.distance(m.CenterOfMass, new float3(0.25f)), Is.LessThan(1e-6f));
+                Assert.That(m.InertiaDiagonal.x, Is.EqualTo(1f / 80f).Within(1e-6f));
+                Assert.That(m.InertiaDiagonal.y, Is.EqualTo(1f / 80f).Within(1e-6f));
+                Assert.That(m.InertiaDiagonal.z, Is.EqualTo(1f / 80f).Within(1e-6f));
+                Assert.That(m.Inertia.c0.y, Is.EqualTo(1f / 480f).Within(1e-6f), "xy");
+                Assert.That(m.Inertia.c1.z, Is.EqualTo(1f / 480f).Within(1e-6f), "yz");
+                Assert.That(m.Inertia.c2.x, Is.EqualTo(1f / 480f).Within(1e-6f), "zx");
+                Assert.That(m.Inertia.c1.x, Is.EqualTo(m.Inertia.c0.y), "symmetric");
+                Assert.That(m.Inertia.c2.y, Is.EqualTo(m.Inertia.c1.z), "symmetric");
+                Assert.That(m.Inertia.c0.z, Is.EqualTo(m.Inertia.c2.x), "symmetric");
+            }
+            finally
+            {
+                tetrahedron.Dispose();
+            }
+        }
+
+        [Test]
+        public void ClosedMeshOfZeroVolume_FallsBackToItsBox()
+        {
+            // One triangle and the same triangle reversed: closed and consistently oriented, enclosing nothing.
+            var flat = ArrayMesh.Create(new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f, 1f, 0f) },
+                new[] { 0, 1, 2, 0, 2, 1 }, Allocator.Persistent);
+            try
+            {
+                Assert.That(MeshStats.AnalyzeEdges(flat, 0f, Allocator.Persistent).IsClosedAndOriented, Is.True);
+                MassProperties m = MassPropertiesCalculator.Compute(flat, 1f, 0f, Allocator.Persistent);
+                Assert.That(m.IsFallback, Is.True, "zero volume is no solid");
+                Assert.That(m.Volume, Is.EqualTo(0f), "the flat box's volume");
+            }
+            finally
+            {
+                flat.Dispose();
+            }
+        }
+
+        [Test]
+        public void IntegralsBeyondFloatRange_FallBackToTheBox()
+        {
+            MeshBuffers huge = ArrayMesh.Cube(new float3(1e20f), float3.zero, Allocator.Persistent);
+            try
+            {
+                MassProperties m = MassPropertiesCalculator.Compute(huge, 1f, 0f, Allocator.Persistent);
+                Assert.That(m.IsFallback, Is.True, "a volume of 1e60 is not a float");
+            }
+            finally
+            {
+                huge.Dispose();
+            }
+        }
+
+        [Test]
+        public void EmptyOrUncreatedMesh_IsTheEmptyFallback()
+        {
+            var empty = new MeshBuffers(VertexLayout.PositionsOnly, 4, 4, 1, Allocator.Persistent);
+            try
+            {
+                MassProperties m = MassPropertiesCalculator.Compute(empty, 1f, default(EdgeReport));
+                Assert.That(m.IsFallback, Is.True);
+                Assert.That(m.Volume + m.Mass, Is.EqualTo(0f));
+            }
+            finally
+            {
+                empty.Dispose();
+            }
+            MassProperties none = MassPropertiesCalculator.Compute(default(MeshBuffers), 1f, default(EdgeReport));
+            Assert.That(none.IsFallback, Is.True);
+            Assert.That(none.Volume + none.Mass, Is.EqualTo(0f));
+        }
+    }
+}

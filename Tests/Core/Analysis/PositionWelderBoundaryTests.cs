@@ -1,0 +1,116 @@
+// PositionWelder at its boundaries: non-finite coordinates on any axis never weld, also beside finite points welded
+// within a tolerance; nothing is written past `count` ids; bad pointers and counts are refused; and a long row of
+// close pairs whose grid cells share two of their three coordinates (so cells collide in the hash table) welds as the
+// brute-force reference does.
+using System;
+using NUnit.Framework;
+using RealtimeDestruction.Core;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Tests.Core.Analysis
+{
+    public unsafe class PositionWelderBoundaryTests
+    {
+        static int[] Weld(float3[] points, float tolerance, out int unique)
+        {
+            var ids = new int[points.Length];
+            fixed (float3* p = points)
+            fixed (int* i = ids)
+                unique = PositionWelder.Weld(p, points.Length, tolerance, i, Allocator.Persistent);
+            return ids;
+        }
+
+        [Test]
+        public void NonFiniteCoordinateOnAnyAxis_NeverWelds([Values(0, 1, 2)] int axis, [Values(0f, 0.5f)] float tolerance)
+        {
+            float3 bad = new float3(1f, 2f, 3f);
+            bad[axis] = float.PositiveInfinity;
+            float3 nan = new float3(1f, 2f, 3f);
+            nan[axis] = float.NaN;
+            var points = new[] { bad, bad, new float3(0f), new float3(0.1f, 0f, 0f), nan, nan, new float3(5f) };
+            int[] ids = Weld(points, tolerance, out int unique);
+            Assert.That(ids[1], Is.Not.EqualTo(ids[0]), "two equal infinite points");
+            Assert.That(ids[5], Is.Not.EqualTo(ids[4]), "two NaN points");
+            if (tolerance > 0f)
+            {
+                Assert.That(ids[3], Is.EqualTo(ids[2]), "finite points within the tolerance still weld");
+                Assert.That(unique, Is.EqualTo(6));
+            }
+            else
+            {
+                Assert.That(unique, Is.EqualTo(7));
+            }
+        }
+
+        [Test]
+        public void Weld_WritesExactlyCountIds([Values(0f, 0.01f)] float tolerance)
+        {
+            // The buffers go on past `count`: a copy of point 0 and a sentinel id, which a weld reading or writing one
+            // element too far would use or overwrite.
+            var positions = new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f), new float3(0.005f, 0f, 0f), new float3(0f) };
+            var ids = new[] { -7, -7, -7, -7, -12345 };
+            int unique;
+            fixed (float3* p = positions)
+            fixed (int* i = ids)
+                unique = PositionWelder.Weld(p, 4, tolerance, i, Allocator.Persistent);
+            Assert.That(ids[4], Is.EqualTo(-12345), "nothing written past the count");
+            Assert.That(unique, Is.EqualTo(tolerance > 0f ? 2 : 3));
+            Assert.That(ids[0], Is.EqualTo(0));
+            Assert.That(ids[2], Is.EqualTo(0));
+        }
+
+        [Test]
+        public void BadPointersAndCounts_AreRefused_ZeroCountIsNothing()
+        {
+            var positions = new[] { new float3(0f), new float3(1f) };
+            var ids = new int[2];
+            fixed (float3* p = positions)
+            fixed (int* i = ids)
+            {
+                float3* pointsPointer = p;
+                int* idsPointer = i;
+                Assert.That(PositionWelder.Weld(null, 0, 0.1f, null, Allocator.Persistent), Is.EqualTo(0), "zero points");
+                Assert.That(PositionWelder.Weld(pointsPointer, 0, 0.1f, idsPointer, Allocator.Persistent), Is.EqualTo(0));
+#if ENABLE_UNITY_COLLECTIONS_CHECKS
+                Assert.That(() => PositionWelder.Weld(pointsPointer, -1, 0.1f, idsPointer, Allocator.Persistent), Throws.ArgumentException);
+                Assert.That(() => PositionWelder.Weld(null, 2, 0.1f, idsPointer, Allocator.Persistent), Throws.ArgumentException);
+                Assert.That(() => PositionWelder.Weld(pointsPointer, 2, 0.1f, null, Allocator.Persistent), Throws.ArgumentException);
+#endif
+            }
+        }
+
+        // Pairs 0.004 apart along y at a spacing of 0.5, all in one column of cells (same x and z cell): the table of
+        // cells is full of keys that differ in y alone, so a lookup that matched on part of a key would join the
+        // wrong cell's list and miss pairs.
+        [Test]
+        public void RowOfClosePairs_WeldsPairByPair()
+        {
+            const int pairs = 400;
+            var points = new float3[2 * pairs];
+            for (int k = 0; k < pairs; k++)
+            {
+                points[2 * k] = new float3(0.3f, k * 0.5f, -0.2f);
+                points[2 * k + 1] = new float3(0.3f, k * 0.5f + 0.004f, -0.2f);
+            }
+            // Shuffled deterministically, so the two of a pair are far apart in the input.
+            for (int i = points.Length - 1; i > 0; i--)
+            {
+                int j = (int)((i * 7919L + 13) % (i + 1));
+                float3 s = points[i];
+                points[i] = points[j];
+                points[j] = s;
+            }
+            int[] ids = Weld(points, 0.01f, out int unique);
+            Assert.That(unique, Is.EqualTo(pairs));
+            for (int i = 0; i < points.Length; i++)
+                for (int j = i + 1; j < points.Length; j++)
+                {
+                    bool close = math.distance(points[i], points[j]) <= 0.01f;
+                    if (close != (ids[i] == ids[j]))
+                        Assert.Fail("points " + i + " and " + j + " (" + points[i] + ", " + points[j] + "): close " + close +
+                                    ", ids " + ids[i] + " and " + ids[j]);
+                }
+        }
+    }
+}
