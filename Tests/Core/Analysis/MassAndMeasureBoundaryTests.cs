@@ -96,6 +96,33 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         }
 
         [Test]
+        public void EdgeReport_CountsInvalidAndDegenerateTriangles_OutOfTheFaces()
+        {
+            int[] indices = CubeWithTriangle(0, 1, 8);
+            var withDegenerate = new int[indices.Length + 3];
+            System.Array.Copy(indices, withDegenerate, indices.Length);
+            withDegenerate[indices.Length] = 2;
+            withDegenerate[indices.Length + 1] = 2;
+            withDegenerate[indices.Length + 2] = 3;
+            float3[] positions = CubeAndFarPoint();
+            fixed (float3* p = positions)
+            fixed (int* idx = withDegenerate)
+            {
+                EdgeReport report = MeshStats.AnalyzeEdges(p, 8, idx, withDegenerate.Length, 0f, Allocator.Persistent);
+                Assert.That(report.TriangleCount, Is.EqualTo(14));
+                Assert.That(report.InvalidTriangles, Is.EqualTo(1));
+                Assert.That(report.DegenerateTriangles, Is.EqualTo(1));
+                Assert.That(report.FaceCount, Is.EqualTo(12));
+                Assert.That(report.IsClosedAndOriented, Is.True, "the skipped triangles add no edge");
+                Assert.That(report.Genus, Is.EqualTo(0));
+            }
+            EdgeReport none = MeshStats.AnalyzeEdges(default(MeshBuffers), 0.5f, Allocator.Persistent);
+            Assert.That(none.WeldTolerance, Is.EqualTo(0.5f));
+            Assert.That(none.TriangleCount + none.EdgeCount + none.WeldedVertexCount, Is.EqualTo(0));
+            Assert.That(none.IsClosed, Is.False);
+        }
+
+        [Test]
         public void SubMeshArea_OfRangesOutsideTheIndices_IsZero()
         {
             MeshBuffers cube = ArrayMesh.Cube(new float3(1f), float3.zero, Allocator.Persistent);
