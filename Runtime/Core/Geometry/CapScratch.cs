@@ -27,11 +27,10 @@ namespace RealtimeDestruction.Core
         public NativeList<int> NodePoint;
         public NativeList<int> NodePrev;
         public NativeList<int> NodeNext;
-        // Z-order list of the ring's nodes, for the ear test.
-        public NativeList<uint> NodeZ;
-        public NativeList<int> NodePrevZ;
-        public NativeList<int> NodeNextZ;
+        // The ring's reflex corners as (z-order code << 32 | node), sorted, for the ear test.
         public NativeList<ulong> ZSort;
+        // Per ring node: 1 where its corner is reflex or flat (it may lie inside an ear).
+        public NativeList<byte> NodeReflex;
         // Straight-run points taken out before ear clipping: (ring edge from, to, point).
         public NativeList<int3> Pending;
         // Edge flips after ear clipping.
@@ -57,10 +56,8 @@ namespace RealtimeDestruction.Core
             NodePoint = new NativeList<int>(64, allocator);
             NodePrev = new NativeList<int>(64, allocator);
             NodeNext = new NativeList<int>(64, allocator);
-            NodeZ = new NativeList<uint>(64, allocator);
-            NodePrevZ = new NativeList<int>(64, allocator);
-            NodeNextZ = new NativeList<int>(64, allocator);
             ZSort = new NativeList<ulong>(64, allocator);
+            NodeReflex = new NativeList<byte>(64, allocator);
             Pending = new NativeList<int3>(16, allocator);
             FlipEdges = new EdgeMap(64, allocator);
             FlipStack = new NativeList<int>(64, allocator);
@@ -85,10 +82,8 @@ namespace RealtimeDestruction.Core
             NodePoint.Dispose();
             NodePrev.Dispose();
             NodeNext.Dispose();
-            NodeZ.Dispose();
-            NodePrevZ.Dispose();
-            NodeNextZ.Dispose();
             ZSort.Dispose();
+            NodeReflex.Dispose();
             Pending.Dispose();
             FlipEdges.Dispose();
             FlipStack.Dispose();

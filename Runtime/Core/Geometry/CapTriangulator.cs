@@ -272,7 +272,20 @@ namespace RealtimeDestruction.Core
             start = CollapseCoincident(start, ref remaining, point, prev, next, p, triangles);
             cap.Pending.Clear();
             start = RemoveFlat(start, ref remaining, point, prev, next, p, sign, ref cap.Pending);
-            var z = BuildZOrder(ref cap, start, remaining, p, sign);
+            // Only reflex (or flat) corners can block an ear (Blocks), so while the ring has none the ear test
+            // needs no search, and the z-order list is built only once some corner is reflex.
+            cap.NodeReflex.ResizeUninitialized(cap.NodePoint.Length);
+            byte* reflex = cap.NodeReflex.GetUnsafePtr();
+            int reflexCount = 0;
+            int node = start;
+            for (int i = 0; i < remaining; i++, node = next[node])
+            {
+                reflex[node] = IsReflex(node, point, prev, next, p, sign) ? (byte)1 : (byte)0;
+                reflexCount += reflex[node];
+            }
+            // The reflex corners sorted in z-order, rebuilt whenever a corner turns reflex (dirty).
+            var z = default(ZOrder);
+            bool zBuilt = false, dirty = true;
             int ear = start;
             int stop = ear;
             int mode = 0;
@@ -280,9 +293,17 @@ namespace RealtimeDestruction.Core
             long guard = 3L * nodeCount * nodeCount + 16;
             while (remaining > 3 && guard-- > 0)
             {
+                if (reflexCount > 0 && dirty)
+                {
+                    if (!zBuilt)
+                        z = ZFrame(ear, remaining, point, next, p, sign);
+                    SortReflex(ref cap, ref z, ear, remaining, point, next, p, sign, reflex);
+                    zBuilt = true;
+                    dirty = false;
+                }
                 int a = prev[ear], c = next[ear];
                 bool clip = mode < 2
-                    ? IsEar(ear, point, prev, next, p, sign, areaEpsilon, mode == 1, z)
+                    ? IsEar(ear, point, prev, next, p, sign, areaEpsilon, mode == 1, z, reflexCount > 0, reflex)
                     : false;
                 if (!clip && mode == 2)
                 {
@@ -299,7 +320,12 @@ namespace RealtimeDestruction.Core
                     triangles.Add(new int3(point[a], point[ear], point[c]));
                     next[a] = c;
                     prev[c] = a;
-                    z.Remove(ear);
+                    reflexCount -= reflex[ear];
+                    reflex[ear] = 0;
+                    int turnedA = UpdateReflex(a, point, prev, next, p, sign, reflex);
+                    int turnedC = UpdateReflex(c, point, prev, next, p, sign, reflex);
+                    reflexCount += turnedA + turnedC;
+                    dirty |= turnedA > 0 || turnedC > 0;
                     remaining--;
                     ear = c;
                     stop = c;
@@ -540,8 +566,23 @@ namespace RealtimeDestruction.Core
             return Orient(pa, pp, pb) <= 0 || Orient(pa, pb, pn) <= 0;
         }
 
+        // Whether node n's corner is reflex or flat: the nodes Blocks can count.
+        static bool IsReflex(int n, int* point, int* prev, int* next, float2* p, double sign)
+        {
+            return !(Orient(P(p, point, prev[n], sign), P(p, point, n, sign), P(p, point, next[n], sign)) > 0);
+        }
+
+        // Recomputes node n's reflex flag after a neighbour was clipped; returns the change of the reflex count.
+        static int UpdateReflex(int n, int* point, int* prev, int* next, float2* p, double sign, byte* reflex)
+        {
+            byte now = IsReflex(n, point, prev, next, p, sign) ? (byte)1 : (byte)0;
+            int change = now - reflex[n];
+            reflex[n] = now;
+            return change;
+        }
+
         static bool IsEar(int ear, int* point, int* prev, int* next, float2* p, double sign, double areaEpsilon,
-            bool relaxed, ZOrder z)
+            bool relaxed, in ZOrder z, bool anyReflex, byte* reflex)
         {
             int ia = prev[ear], ic = next[ear];
             float2 a = P(p, point, ia, sign), b = P(p, point, ear, sign), c = P(p, point, ic, sign);
@@ -556,42 +597,45 @@ namespace RealtimeDestruction.Core
                 if (o * o < 1e-12 * longest * longest)
                     return false;
             }
+            if (!anyReflex)
+                return true;
             int pa = point[ia], pb = point[ear], pc = point[ic];
-            // Only nodes inside the ear's bounding box can block it; in z-order they lie between the codes of
-            // the box's corners, so the search walks the z-list both ways from the ear and stops there.
+            // Only reflex corners inside the ear's bounding box can block it; in z-order their codes lie between
+            // those of the box's corners, found by binary search in the sorted reflex corners.
             uint minZ = z.Code(math.min(a, math.min(b, c)));
             uint maxZ = z.Code(math.max(a, math.max(b, c)));
-            for (int n = z.Next[ear]; n >= 0 && z.Z[n] <= maxZ; n = z.Next[n])
-                if (Blocks(n, a, b, c, pa, pb, pc, point, prev, next, p, sign, relaxed))
+            for (int i = z.LowerBound(minZ); i < z.Count; i++)
+            {
+                ulong key = z.Sorted[i];
+                if ((uint)(key >> 32) > maxZ)
+                    break;
+                int n = (int)(key & 0xFFFFFFFFu);
+                if (reflex[n] != 0 && Blocks(n, a, b, c, pa, pb, pc, point, p, sign, relaxed))
                     return false;
-            for (int n = z.Prev[ear]; n >= 0 && z.Z[n] >= minZ; n = z.Prev[n])
-                if (Blocks(n, a, b, c, pa, pb, pc, point, prev, next, p, sign, relaxed))
-                    return false;
+            }
             return true;
         }
 
-        // Whether node n lies in the ear (a, b, c). Only reflex (or flat) corners can lie inside an ear of a
+        // Whether reflex (or flat) node n lies in the ear (a, b, c). Only such corners can lie inside an ear of a
         // simple ring; nodes at the ear's own points (bridge duplicates) do not count.
-        static bool Blocks(int n, float2 a, float2 b, float2 c, int pa, int pb, int pc, int* point, int* prev, int* next,
-            float2* p, double sign, bool relaxed)
+        static bool Blocks(int n, float2 a, float2 b, float2 c, int pa, int pb, int pc, int* point, float2* p, double sign,
+            bool relaxed)
         {
             int pn = point[n];
             if (pn == pa || pn == pb || pn == pc)
                 return false;
             float2 q = P(p, point, n, sign);
-            if (Orient(P(p, point, prev[n], sign), q, P(p, point, next[n], sign)) > 0)
-                return false;
             double o1 = Orient(a, b, q), o2 = Orient(b, c, q), o3 = Orient(c, a, q);
             return relaxed ? (o1 > 0 && o2 > 0 && o3 > 0) : (o1 >= 0 && o2 >= 0 && o3 >= 0);
         }
 
-        /// <summary>The ring's nodes in z-order (Morton order of their quantised working-frame positions), as a
-        /// doubly linked list, for the ear test's local search (the idea of mapbox's earcut).</summary>
+        /// <summary>The ring's reflex corners in z-order (Morton order of their quantised working-frame positions),
+        /// sorted, for the ear test's local search (the idea of mapbox's earcut). Entries whose corner has turned
+        /// convex or was clipped stay in the array and are skipped.</summary>
         struct ZOrder
         {
-            public uint* Z;
-            public int* Prev;
-            public int* Next;
+            public ulong* Sorted;
+            public int Count;
             public float2 Min;
             public float Scale;
 
@@ -610,10 +654,20 @@ namespace RealtimeDestruction.Core
                 return v;
             }
 
-            public void Remove(int n)
+            // The first entry whose code is at least `code`.
+            public int LowerBound(uint code)
             {
-                if (Prev[n] >= 0) Next[Prev[n]] = Next[n];
-                if (Next[n] >= 0) Prev[Next[n]] = Prev[n];
+                ulong key = (ulong)code << 32;
+                int lo = 0, hi = Count;
+                while (lo < hi)
+                {
+                    int mid = (lo + hi) >> 1;
+                    if (Sorted[mid] < key)
+                        lo = mid + 1;
+                    else
+                        hi = mid;
+                }
+                return lo;
             }
         }
 
@@ -647,11 +701,9 @@ namespace RealtimeDestruction.Core
             return start;
         }
 
-        static ZOrder BuildZOrder(ref CapScratch cap, int start, int remaining, float2* p, double sign)
+        // The quantisation frame of the z-order: the box of the ring's remaining nodes.
+        static ZOrder ZFrame(int start, int remaining, int* point, int* next, float2* p, double sign)
         {
-            int count = cap.NodePoint.Length;
-            int* point = cap.NodePoint.GetUnsafePtr();
-            int* next = cap.NodeNext.GetUnsafePtr();
             float2 min = new float2(float.PositiveInfinity), max = new float2(float.NegativeInfinity);
             int node = start;
             for (int i = 0; i < remaining; i++, node = next[node])
@@ -661,32 +713,21 @@ namespace RealtimeDestruction.Core
                 max = math.max(max, q);
             }
             float extent = math.cmax(max - min);
-            cap.NodeZ.ResizeUninitialized(count);
-            cap.NodePrevZ.ResizeUninitialized(count);
-            cap.NodeNextZ.ResizeUninitialized(count);
-            var z = new ZOrder
-            {
-                Z = cap.NodeZ.GetUnsafePtr(),
-                Prev = cap.NodePrevZ.GetUnsafePtr(),
-                Next = cap.NodeNextZ.GetUnsafePtr(),
-                Min = min,
-                Scale = extent > 0f ? 32767f / extent : 0f,
-            };
+            return new ZOrder { Min = min, Scale = extent > 0f ? 32767f / extent : 0f };
+        }
+
+        // Sorts the ring's reflex corners by (code, node) into cap.ZSort.
+        static void SortReflex(ref CapScratch cap, ref ZOrder z, int start, int remaining, int* point, int* next, float2* p,
+            double sign, byte* reflex)
+        {
             cap.ZSort.Clear();
-            node = start;
+            int node = start;
             for (int i = 0; i < remaining; i++, node = next[node])
-            {
-                z.Z[node] = z.Code(P(p, point, node, sign));
-                cap.ZSort.Add(((ulong)z.Z[node] << 32) | (uint)node);
-            }
+                if (reflex[node] != 0)
+                    cap.ZSort.Add(((ulong)z.Code(P(p, point, node, sign)) << 32) | (uint)node);
             cap.ZSort.Sort();
-            for (int i = 0; i < remaining; i++)
-            {
-                int n = (int)(cap.ZSort[i] & 0xFFFFFFFFu);
-                z.Prev[n] = i > 0 ? (int)(cap.ZSort[i - 1] & 0xFFFFFFFFu) : -1;
-                z.Next[n] = i + 1 < remaining ? (int)(cap.ZSort[i + 1] & 0xFFFFFFFFu) : -1;
-            }
-            return z;
+            z.Sorted = cap.ZSort.GetUnsafePtr();
+            z.Count = cap.ZSort.Length;
         }
 
         static int MostConvex(int start, int remaining, int* point, int* prev, int* next, float2* p, double sign)
