@@ -2,6 +2,7 @@
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
+using static RealtimeDestruction.Core.PolygonMath;
 
 namespace RealtimeDestruction.Core
 {
@@ -15,7 +16,6 @@ namespace RealtimeDestruction.Core
     /// </summary>
     internal static unsafe class CapEdgeFlipper
     {
-        static ulong Directed(int a, int b) => ((ulong)(uint)a << 32) | (uint)b;
 
         /// <summary>Flips among triangles [<paramref name="first"/>, end) of <paramref name="triangles"/>
         /// (counter-clockwise in the frame where <paramref name="sign"/> folds the winding). The hash map only
@@ -71,10 +71,10 @@ namespace RealtimeDestruction.Core
                 int x = At(t[t2], (k2 + 2) % 3);
                 if (w == x)
                     continue;
-                float2 pu = F(p, u, sign), pv = F(p, v, sign), pw = F(p, w, sign), px = F(p, x, sign);
+                float2 pu = Mirrored(p, u, sign), pv = Mirrored(p, v, sign), pw = Mirrored(p, w, sign), px = Mirrored(p, x, sign);
                 // Convex quad u, x, v, w (counter-clockwise): the new diagonal w-x must split it into two
                 // counter-clockwise triangles.
-                if (CapTriangulator.Orient(pu, px, pw) <= 0 || CapTriangulator.Orient(px, pv, pw) <= 0)
+                if (Orient(pu, px, pw) <= 0 || Orient(px, pv, pw) <= 0)
                     continue;
                 if (InCircle(pu, pv, pw, px) <= 0)
                     continue;
@@ -139,21 +139,5 @@ namespace RealtimeDestruction.Core
         }
 
         static int At(int3 v, int k) => k == 0 ? v.x : k == 1 ? v.y : v.z;
-
-        static float2 F(float2* p, int i, double sign)
-        {
-            float2 q = p[i];
-            return sign < 0 ? new float2(q.x, -q.y) : q;
-        }
-
-        // Positive when d lies inside the circle through the counter-clockwise triangle (a, b, c).
-        internal static double InCircle(float2 a, float2 b, float2 c, float2 d)
-        {
-            double adx = (double)a.x - d.x, ady = (double)a.y - d.y;
-            double bdx = (double)b.x - d.x, bdy = (double)b.y - d.y;
-            double cdx = (double)c.x - d.x, cdy = (double)c.y - d.y;
-            double ad = adx * adx + ady * ady, bd = bdx * bdx + bdy * bdy, cd = cdx * cdx + cdy * cdy;
-            return adx * (bdy * cd - bd * cdy) - ady * (bdx * cd - bd * cdx) + ad * (bdx * cdy - bdy * cdx);
-        }
     }
 }

@@ -32,9 +32,9 @@ namespace RealtimeDestruction.Tests.Core.Geometry
                 fan.Add(new int3(0, i, i + 1));
         }
 
-        static double Orient(float2 a, float2 b, float2 c) => CapTriangulator.Orient(a, b, c);
+        static double Orient(float2 a, float2 b, float2 c) => PolygonMath.Orient(a, b, c);
 
-        static double InCircle(float2 a, float2 b, float2 c, float2 d) => CapEdgeFlipper.InCircle(a, b, c, d);
+        static double InCircle(float2 a, float2 b, float2 c, float2 d) => PolygonMath.InCircle(a, b, c, d);
 
         static double MinAngle(float2[] p, IEnumerable<int3> triangles)
         {

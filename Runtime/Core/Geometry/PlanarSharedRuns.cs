@@ -1,0 +1,108 @@
+// The boundary points two planar regions share on a straight run (the line where two planes meet), dropped
+// from both boundaries by PlanarRegionMerger.
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using Unity.Mathematics;
+
+namespace RealtimeDestruction.Core
+{
+    /// <summary>Position ids of a piece's vertices, and the shared straight-run points of its valid regions
+    /// (flag 2 in the merge scratch).</summary>
+    internal static unsafe class PlanarSharedRuns
+    {
+        // Marks (flag 2) the boundary points of valid regions that exactly one other vertex of the piece shares,
+        // that vertex being a boundary point of another valid region running the other way through the same
+        // neighbours, with the point in the middle of a straight run. Returns how many were marked.
+        public static int Drop(float3* p, int vertexCount, ref PlanarMergeScratch s)
+        {
+            ComputePositionIds(p, vertexCount, ref s);
+            int* id = s.PositionId.GetUnsafePtr();
+            int* next = s.Next.GetUnsafePtr();
+            int* prev = s.Prev.GetUnsafePtr();
+            int* regionOf = s.RegionOf.GetUnsafePtr();
+            byte* flags = s.Flags.GetUnsafePtr();
+            int marked = 0;
+            for (int r = 0; r < s.Regions.Length; r++)
+            {
+                PlanarRegion region = s.Regions[r];
+                if (!region.Valid)
+                    continue;
+                for (int i = 0; i < region.BoundaryCount; i++)
+                {
+                    int v = s.Boundary[region.BoundaryStart + i];
+                    int k = id[v];
+                    if (s.PositionCount[k] != 2)
+                        continue;
+                    int2 holders = s.PositionHolders[k];
+                    int w = holders.x == v ? holders.y : holders.x;
+                    if (regionOf[w] < 0 || regionOf[w] == r)
+                        continue;
+                    float3 a = p[prev[v]], b = p[next[v]];
+                    if (!a.Equals(p[next[w]]) || !b.Equals(p[prev[w]]) || !InStraightRun(a, p[v], b))
+                        continue;
+                    flags[v] |= 2;
+                    marked++;
+                }
+            }
+            // Both of a pair or neither, whatever the rounding of the run test from either side.
+            for (int r = 0; r < s.Regions.Length; r++)
+            {
+                PlanarRegion region = s.Regions[r];
+                for (int i = 0; i < region.BoundaryCount; i++)
+                {
+                    int v = s.Boundary[region.BoundaryStart + i];
+                    if ((flags[v] & 2) == 0)
+                        continue;
+                    int2 holders = s.PositionHolders[id[v]];
+                    int w = holders.x == v ? holders.y : holders.x;
+                    if ((flags[w] & 2) == 0)
+                    {
+                        flags[v] &= 0xFD;
+                        marked--;
+                    }
+                }
+            }
+            return marked;
+        }
+
+        // One id per distinct position of the piece (s.PositionId), with how many vertices have it and the first two.
+        public static void ComputePositionIds(float3* p, int vertexCount, ref PlanarMergeScratch s)
+        {
+            s.PositionIds.Reset(vertexCount);
+            s.PositionId.ResizeUninitialized(vertexCount);
+            int* id = s.PositionId.GetUnsafePtr();
+            s.PositionCount.Clear();
+            s.PositionHolders.Clear();
+            for (int v = 0; v < vertexCount; v++)
+            {
+                int k = s.PositionIds.GetOrAdd(p[v]);
+                id[v] = k;
+                if (k == s.PositionCount.Length)
+                {
+                    s.PositionCount.Add(0);
+                    s.PositionHolders.Add(new int2(v, -1));
+                }
+                int c = ++s.PositionCount.ElementAt(k);
+                if (c == 2)
+                    s.PositionHolders.ElementAt(k).y = v;
+            }
+        }
+
+        // Whether q lies between a and b on the segment from a to b, within float rounding of the coordinates.
+        static bool InStraightRun(float3 a, float3 q, float3 b)
+        {
+            double dx = (double)b.x - a.x, dy = (double)b.y - a.y, dz = (double)b.z - a.z;
+            double qx = (double)q.x - a.x, qy = (double)q.y - a.y, qz = (double)q.z - a.z;
+            double ll = dx * dx + dy * dy + dz * dz;
+            if (!(ll > 0))
+                return false;
+            double t = (qx * dx + qy * dy + qz * dz) / ll;
+            if (!(t > 0 && t < 1))
+                return false;
+            double ex = qx - t * dx, ey = qy - t * dy, ez = qz - t * dz;
+            double magnitude = math.cmax(math.max(math.abs(a), math.abs(b)));
+            double tolerance = 1e-6 * magnitude + 1e-5 * System.Math.Sqrt(ll);
+            return ex * ex + ey * ey + ez * ez <= tolerance * tolerance;
+        }
+    }
+}
