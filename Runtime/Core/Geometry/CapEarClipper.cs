@@ -255,14 +255,23 @@ namespace RealtimeDestruction.Core
             // those of the box's corners, found by binary search in the sorted reflex corners.
             uint minZ = z.Code(math.min(a, math.min(b, c)));
             uint maxZ = z.Code(math.max(a, math.max(b, c)));
-            for (int i = z.LowerBound(minZ); i < z.Count; i++)
+            // Stretches of the z-range outside the box are jumped over (CapZOrder.NextInBox): a corner there lies
+            // outside the ear's box, so it cannot lie in the ear.
+            for (int i = z.LowerBound(minZ); i < z.Count;)
             {
                 ulong key = z.Sorted[i];
-                if ((uint)(key >> 32) > maxZ)
+                uint code = (uint)(key >> 32);
+                if (code > maxZ)
                     break;
+                if (!CapZOrder.InBox(code, minZ, maxZ))
+                {
+                    i = z.LowerBound(CapZOrder.NextInBox(code, minZ, maxZ), i + 1);
+                    continue;
+                }
                 int n = (int)(key & 0xFFFFFFFFu);
                 if (reflex[n] != 0 && Blocks(n, a, b, c, pa, pb, pc, point, p, sign, relaxed))
                     return false;
+                i++;
             }
             return true;
         }

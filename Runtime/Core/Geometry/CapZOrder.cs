@@ -31,11 +31,11 @@ namespace RealtimeDestruction.Core
             return v;
         }
 
-        // The first entry whose code is at least `code`.
-        public int LowerBound(uint code)
+        // The first entry from `from` on whose code is at least `code`.
+        public int LowerBound(uint code, int from = 0)
         {
             ulong key = (ulong)code << 32;
-            int lo = 0, hi = Count;
+            int lo = from, hi = Count;
             while (lo < hi)
             {
                 int mid = (lo + hi) >> 1;
@@ -45,6 +45,40 @@ namespace RealtimeDestruction.Core
                     hi = mid;
             }
             return lo;
+        }
+
+        // Whether a code lies in the box whose corners have codes zMin and zMax (x on the even bits, y on the odd).
+        public static bool InBox(uint code, uint zMin, uint zMax)
+        {
+            const uint xBits = 0x55555555u, yBits = 0xAAAAAAAAu;
+            return (code & xBits) >= (zMin & xBits) && (code & xBits) <= (zMax & xBits) &&
+                   (code & yBits) >= (zMin & yBits) && (code & yBits) <= (zMax & yBits);
+        }
+
+        // The smallest code above `code` that lies in the box [zMin, zMax], for a code between them but outside the
+        // box (BIGMIN, Tropf and Herzog 1981): the scan jumps over the stretches of the z-range outside the box.
+        public static uint NextInBox(uint code, uint zMin, uint zMax)
+        {
+            uint next = 0;
+            for (int bit = 29; bit >= 0; bit--)
+            {
+                uint mask = 1u << bit;
+                // The lower bits of the same coordinate as this bit.
+                uint below = ((bit & 1) == 0 ? 0x55555555u : 0xAAAAAAAAu) & (mask - 1);
+                bool c = (code & mask) != 0, lo = (zMin & mask) != 0, hi = (zMax & mask) != 0;
+                if (!c && !lo && hi)
+                {
+                    next = (zMin & ~below) | mask;
+                    zMax = (zMax & ~mask) | below;
+                }
+                else if (!c && lo && hi)
+                    return zMin;
+                else if (c && !lo && !hi)
+                    return next;
+                else if (c && !lo && hi)
+                    zMin = (zMin & ~below) | mask;
+            }
+            return next;
         }
 
         // The quantisation frame of the z-order: the box of the ring's remaining nodes.
