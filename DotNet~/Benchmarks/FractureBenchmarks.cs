@@ -77,6 +77,15 @@ namespace RealtimeDestruction.Benchmarks
             return m_Operation.CompleteInPlace().Count;
         }
 
+        /// <summary>The same fracture run synchronously on the calling thread (<see cref="FractureOperation.Run"/>),
+        /// read in place: the one-thread figure, whatever BENCH_ALL_CORES says.</summary>
+        [Benchmark]
+        public int FractureRun()
+        {
+            m_Operation.Run(m_Input, m_Settings);
+            return m_Operation.CompleteInPlace().Count;
+        }
+
         /// <summary>The result taken by the caller (<c>Complete(Allocator.Persistent)</c>) and disposed: its buffers
         /// are new memory every time.</summary>
         [Benchmark]

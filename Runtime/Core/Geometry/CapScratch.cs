@@ -29,6 +29,9 @@ namespace RealtimeDestruction.Core
         public NativeList<int> NodeNext;
         // The ring's reflex corners as (z-order code << 32 | node), sorted, for the ear test.
         public NativeList<ulong> ZSort;
+        // KeySorter's scatter buffer and byte histograms.
+        public NativeList<ulong> SortTemp;
+        public NativeList<int> SortCounts;
         // Per ring node: 1 where its corner is reflex or flat (it may lie inside an ear).
         public NativeList<byte> NodeReflex;
         // Straight-run points taken out before ear clipping: (ring edge from, to, point).
@@ -57,6 +60,8 @@ namespace RealtimeDestruction.Core
             NodePrev = new NativeList<int>(64, allocator);
             NodeNext = new NativeList<int>(64, allocator);
             ZSort = new NativeList<ulong>(64, allocator);
+            SortTemp = new NativeList<ulong>(64, allocator);
+            SortCounts = new NativeList<int>(8 * 256, allocator);
             NodeReflex = new NativeList<byte>(64, allocator);
             Pending = new NativeList<int3>(16, allocator);
             FlipEdges = new EdgeMap(64, allocator);
@@ -83,6 +88,8 @@ namespace RealtimeDestruction.Core
             NodePrev.Dispose();
             NodeNext.Dispose();
             ZSort.Dispose();
+            SortTemp.Dispose();
+            SortCounts.Dispose();
             NodeReflex.Dispose();
             Pending.Dispose();
             FlipEdges.Dispose();

@@ -105,7 +105,7 @@ namespace RealtimeDestruction.Core
             for (int i = 0; i < remaining; i++, node = next[node])
                 if (reflex[node] != 0)
                     cap.ZSort.Add(((ulong)Code(Working(p, point, node, sign)) << 32) | (uint)node);
-            cap.ZSort.Sort();
+            KeySorter.Sort(cap.ZSort, cap.SortTemp, cap.SortCounts);
             Sorted = cap.ZSort.GetUnsafePtr();
             Count = cap.ZSort.Length;
         }

@@ -70,7 +70,7 @@ namespace RealtimeDestruction.Core
                     }
                 }
             }
-            s.EdgeKeys.Sort();
+            KeySorter.Sort(s.EdgeKeys, s.Cap.SortTemp, s.Cap.SortCounts);
 
             // Interior edges come in opposite pairs; the edges used once are the boundary, in the region's
             // winding, and every boundary point has exactly one of them out.

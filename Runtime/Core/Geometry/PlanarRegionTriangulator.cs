@@ -117,7 +117,7 @@ namespace RealtimeDestruction.Core
             }
             for (int i = 0; i < kept; i++)
                 s.EdgeKeys.Add(PolygonMath.EdgeKey(cap.EdgeTo[i], cap.EdgeFrom[i]));
-            s.EdgeKeys.Sort();
+            KeySorter.Sort(s.EdgeKeys, s.Cap.SortTemp, s.Cap.SortCounts);
             int keyCount = s.EdgeKeys.Length;
             ulong* keys = s.EdgeKeys.GetUnsafePtr();
             if (keyCount % 2 != 0)
