@@ -45,19 +45,23 @@ namespace RealtimeDestruction.Core
                     Across(ref edges, t[i].z, t[i].x, i));
 
             // Entries (triangle, u, v): the directed edge u -> v of that triangle, to test.
-            stack.Clear();
+            // The stack is written through a pointer; the list is only grown (to at least twelve free slots before
+            // a flip's four pushes) and its length is not kept.
+            stack.ResizeUninitialized(9 * count + 12);
+            int* st = stack.GetUnsafePtr();
+            int capacity = stack.Length;
+            int length = 0;
             for (int i = 0; i < count; i++)
             {
-                Push(ref stack, i, t[i].x, t[i].y);
-                Push(ref stack, i, t[i].y, t[i].z);
-                Push(ref stack, i, t[i].z, t[i].x);
+                Push(st, ref length, i, t[i].x, t[i].y);
+                Push(st, ref length, i, t[i].y, t[i].z);
+                Push(st, ref length, i, t[i].z, t[i].x);
             }
             int budget = 16 * count + 64;
-            while (stack.Length >= 3 && budget-- > 0)
+            while (length >= 3 && budget-- > 0)
             {
-                int top = stack.Length - 3;
-                int t1 = stack[top], u = stack[top + 1], v = stack[top + 2];
-                stack.ResizeUninitialized(top);
+                length -= 3;
+                int t1 = st[length], u = st[length + 1], v = st[length + 2];
                 int k1 = Slot(t[t1], u, v);
                 if (k1 < 0)
                     continue; // flipped away since it was pushed
@@ -89,10 +93,16 @@ namespace RealtimeDestruction.Core
                     SetAcross(t, n, acrossUX, x, u, t1);
                 if (acrossVW >= 0)
                     SetAcross(t, n, acrossVW, w, v, t2);
-                Push(ref stack, t1, u, x);
-                Push(ref stack, t2, x, v);
-                Push(ref stack, t2, v, w);
-                Push(ref stack, t1, w, u);
+                if (length + 12 > capacity)
+                {
+                    stack.ResizeUninitialized(2 * capacity);
+                    st = stack.GetUnsafePtr();
+                    capacity = stack.Length;
+                }
+                Push(st, ref length, t1, u, x);
+                Push(st, ref length, t2, x, v);
+                Push(st, ref length, t2, v, w);
+                Push(st, ref length, t1, w, u);
             }
         }
 
@@ -114,11 +124,12 @@ namespace RealtimeDestruction.Core
             return other;
         }
 
-        static void Push(ref NativeList<int> stack, int triangle, int u, int v)
+        static void Push(int* stack, ref int length, int triangle, int u, int v)
         {
-            stack.Add(triangle);
-            stack.Add(u);
-            stack.Add(v);
+            stack[length] = triangle;
+            stack[length + 1] = u;
+            stack[length + 2] = v;
+            length += 3;
         }
 
         // Which edge of tri runs a -> b: 0 for (x, y), 1 for (y, z), 2 for (z, x); -1 for none.
