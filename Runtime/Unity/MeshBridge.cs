@@ -117,7 +117,7 @@ namespace RealtimeDestruction
                     pointers[s] = (byte*)arrays[s].GetUnsafeReadOnlyPtr();
 
                 var result = new MeshBuffers(streams.ToVertexLayout(), vertexCount, indexCount, subMeshCount, allocator);
-                VertexStreamLayout.Unpack(streams, pointers, vertexCount, ref result);
+                VertexStreamCodec.Unpack(streams, pointers, vertexCount, ref result);
                 ReadIndices(data, ref result, name);
                 return result;
             }
@@ -332,7 +332,7 @@ namespace RealtimeDestruction
             int streamCount = actual.StreamCount;
             for (int s = 0; s < streamCount; s++)
                 streams[s] = vertexCount > 0 ? (byte*)target.GetVertexData<byte>(s).GetUnsafePtr() : null;
-            VertexStreamLayout.Pack(actual, layout, positions, attributes, vertexCount, streams);
+            VertexStreamCodec.Pack(actual, layout, positions, attributes, vertexCount, streams);
 
             int indexCount = 0;
             for (int s = 0; s < subMeshCount; s++)

@@ -34,7 +34,7 @@ namespace RealtimeDestruction.Tests.Runtime
             byte** streams = stackalloc byte*[VertexStreamLayout.MaxStreams];
             for (int s = 0; s < layout.StreamCount; s++)
                 streams[s] = (byte*)data.GetVertexData<byte>(s).GetUnsafePtr();
-            VertexStreamLayout.Pack(layout, source, streams);
+            VertexStreamCodec.Pack(layout, source, streams);
             data.SetIndexBufferParams(source.IndexCount, IndexFormat.UInt16);
             NativeArray<ushort> indices = data.GetIndexData<ushort>();
             for (int i = 0; i < source.IndexCount; i++)

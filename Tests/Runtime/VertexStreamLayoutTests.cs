@@ -78,9 +78,9 @@ namespace RealtimeDestruction.Tests.Runtime
                     buffers[s] = new NativeArray<byte>(math.max(1, layout.Stride(s) * mesh.VertexCount), Allocator.Temp);
                     streams[s] = (byte*)buffers[s].GetUnsafePtr();
                 }
-                VertexStreamLayout.Pack(layout, mesh, streams);
+                VertexStreamCodec.Pack(layout, mesh, streams);
                 var result = new MeshBuffers(layout.ToVertexLayout(), mesh.VertexCount, 0, 0, Allocator.Temp);
-                VertexStreamLayout.Unpack(layout, streams, mesh.VertexCount, ref result);
+                VertexStreamCodec.Unpack(layout, streams, mesh.VertexCount, ref result);
                 return result;
             }
             finally
@@ -281,7 +281,7 @@ namespace RealtimeDestruction.Tests.Runtime
             var mesh = new MeshBuffers(VertexLayout.PositionsOnly, 1, 0, 0, Allocator.Temp);
             try
             {
-                VertexStreamLayout.Unpack(layout, streams, 1, ref mesh);
+                VertexStreamCodec.Unpack(layout, streams, 1, ref mesh);
                 VertexLayout l = mesh.Layout;
                 Assert.That(l.HasNormals && l.HasColors && !l.HasTangents, Is.True, "attributes present");
                 Assert.That(l.UvDimension(0), Is.EqualTo(2));
@@ -324,7 +324,7 @@ namespace RealtimeDestruction.Tests.Runtime
             var mesh = new MeshBuffers(VertexLayout.PositionsOnly, 1, 0, 0, Allocator.Temp);
             try
             {
-                VertexStreamLayout.Unpack(layout, streams, 1, ref mesh);
+                VertexStreamCodec.Unpack(layout, streams, 1, ref mesh);
                 VertexLayout l = mesh.Layout;
                 Assert.That(mesh.Attributes[l.ColorOffset + 3], Is.EqualTo(1f), "a colour without alpha is opaque");
                 Assert.That(l.UvDimension(2), Is.EqualTo(2), "a 1-component UV becomes 2 components");
@@ -352,7 +352,7 @@ namespace RealtimeDestruction.Tests.Runtime
                 for (int i = 0; i < 128; i++) bytes[i] = 0xAB;
                 byte** streams = stackalloc byte*[VertexStreamLayout.MaxStreams];
                 streams[0] = bytes;
-                VertexStreamLayout.Pack(layout, mesh, streams);
+                VertexStreamCodec.Pack(layout, mesh, streams);
                 float* normal = (float*)(bytes + 32 + 12);
                 Assert.That(normal[0], Is.EqualTo(0f));
                 Assert.That(normal[2], Is.EqualTo(1f), "default normal (0, 0, 1)");
@@ -390,7 +390,7 @@ namespace RealtimeDestruction.Tests.Runtime
                 Assert.Throws<ArgumentException>(() =>
                 {
                     byte** streams = stackalloc byte*[VertexStreamLayout.MaxStreams];
-                    VertexStreamLayout.Unpack(layout, streams, 0, ref mesh);
+                    VertexStreamCodec.Unpack(layout, streams, 0, ref mesh);
                 });
             }
             finally
@@ -402,21 +402,21 @@ namespace RealtimeDestruction.Tests.Runtime
         [Test]
         public void Half_KnownValues_ConvertBothWays()
         {
-            Assert.That(VertexStreamLayout.FloatToHalf(1f), Is.EqualTo((ushort)0x3C00));
-            Assert.That(VertexStreamLayout.FloatToHalf(-2f), Is.EqualTo((ushort)0xC000));
-            Assert.That(VertexStreamLayout.FloatToHalf(65504f), Is.EqualTo((ushort)0x7BFF), "largest finite half");
-            Assert.That(VertexStreamLayout.FloatToHalf(65519f), Is.EqualTo((ushort)0x7BFF), "rounds down below 65520");
-            Assert.That(VertexStreamLayout.FloatToHalf(65520f), Is.EqualTo((ushort)0x7C00), "65520 rounds to infinity");
-            Assert.That(VertexStreamLayout.FloatToHalf(1f + 1f / 2048f), Is.EqualTo((ushort)0x3C00), "a tie rounds to even");
-            Assert.That(VertexStreamLayout.FloatToHalf(1f + 3f / 2048f), Is.EqualTo((ushort)0x3C02), "a tie rounds to even (up)");
-            Assert.That(VertexStreamLayout.FloatToHalf(1e-8f), Is.EqualTo((ushort)0), "below 2^-25 flushes to zero");
-            Assert.That(VertexStreamLayout.FloatToHalf(6e-8f), Is.EqualTo((ushort)1), "smallest subnormal 2^-24");
-            Assert.That(VertexStreamLayout.FloatToHalf(-0f), Is.EqualTo((ushort)0x8000), "negative zero keeps its sign");
-            Assert.That(VertexStreamLayout.FloatToHalf(float.NegativeInfinity), Is.EqualTo((ushort)0xFC00));
-            Assert.That(float.IsNaN(VertexStreamLayout.HalfToFloat(VertexStreamLayout.FloatToHalf(float.NaN))), Is.True, "NaN stays NaN");
-            Assert.That(VertexStreamLayout.HalfToFloat(0x0001), Is.EqualTo(1f / 16777216f));
-            Assert.That(VertexStreamLayout.HalfToFloat(0x03FF), Is.EqualTo(1023f / 16777216f), "largest subnormal");
-            Assert.That(VertexStreamLayout.HalfToFloat(0x7C00), Is.EqualTo(float.PositiveInfinity));
+            Assert.That(VertexFormatCodec.FloatToHalf(1f), Is.EqualTo((ushort)0x3C00));
+            Assert.That(VertexFormatCodec.FloatToHalf(-2f), Is.EqualTo((ushort)0xC000));
+            Assert.That(VertexFormatCodec.FloatToHalf(65504f), Is.EqualTo((ushort)0x7BFF), "largest finite half");
+            Assert.That(VertexFormatCodec.FloatToHalf(65519f), Is.EqualTo((ushort)0x7BFF), "rounds down below 65520");
+            Assert.That(VertexFormatCodec.FloatToHalf(65520f), Is.EqualTo((ushort)0x7C00), "65520 rounds to infinity");
+            Assert.That(VertexFormatCodec.FloatToHalf(1f + 1f / 2048f), Is.EqualTo((ushort)0x3C00), "a tie rounds to even");
+            Assert.That(VertexFormatCodec.FloatToHalf(1f + 3f / 2048f), Is.EqualTo((ushort)0x3C02), "a tie rounds to even (up)");
+            Assert.That(VertexFormatCodec.FloatToHalf(1e-8f), Is.EqualTo((ushort)0), "below 2^-25 flushes to zero");
+            Assert.That(VertexFormatCodec.FloatToHalf(6e-8f), Is.EqualTo((ushort)1), "smallest subnormal 2^-24");
+            Assert.That(VertexFormatCodec.FloatToHalf(-0f), Is.EqualTo((ushort)0x8000), "negative zero keeps its sign");
+            Assert.That(VertexFormatCodec.FloatToHalf(float.NegativeInfinity), Is.EqualTo((ushort)0xFC00));
+            Assert.That(float.IsNaN(VertexFormatCodec.HalfToFloat(VertexFormatCodec.FloatToHalf(float.NaN))), Is.True, "NaN stays NaN");
+            Assert.That(VertexFormatCodec.HalfToFloat(0x0001), Is.EqualTo(1f / 16777216f));
+            Assert.That(VertexFormatCodec.HalfToFloat(0x03FF), Is.EqualTo(1023f / 16777216f), "largest subnormal");
+            Assert.That(VertexFormatCodec.HalfToFloat(0x7C00), Is.EqualTo(float.PositiveInfinity));
         }
 
         [Test]
@@ -428,7 +428,7 @@ namespace RealtimeDestruction.Tests.Runtime
                 bool nan = (h & 0x7C00) == 0x7C00 && (h & 0x03FF) != 0;
                 if (nan)
                     continue;
-                if (VertexStreamLayout.FloatToHalf(VertexStreamLayout.HalfToFloat((ushort)h)) != h)
+                if (VertexFormatCodec.FloatToHalf(VertexFormatCodec.HalfToFloat((ushort)h)) != h)
                     mismatches++;
             }
             Assert.That(mismatches, Is.EqualTo(0));
@@ -438,17 +438,17 @@ namespace RealtimeDestruction.Tests.Runtime
         public void Normalized_Encoding_ClampsAndRoundsHalvesAwayFromZero()
         {
             byte* p = stackalloc byte[2];
-            VertexStreamLayout.EncodeComponent(2f, VertexElementFormat.UNorm8, p);
+            VertexFormatCodec.EncodeComponent(2f, VertexElementFormat.UNorm8, p);
             Assert.That(p[0], Is.EqualTo(255), "clamped to 1");
-            VertexStreamLayout.EncodeComponent(-0.5f, VertexElementFormat.UNorm8, p);
+            VertexFormatCodec.EncodeComponent(-0.5f, VertexElementFormat.UNorm8, p);
             Assert.That(p[0], Is.EqualTo(0), "clamped to 0");
-            VertexStreamLayout.EncodeComponent(0.5f / 255f, VertexElementFormat.UNorm8, p);
+            VertexFormatCodec.EncodeComponent(0.5f / 255f, VertexElementFormat.UNorm8, p);
             Assert.That(p[0], Is.EqualTo(1), "half a step rounds up");
-            VertexStreamLayout.EncodeComponent(-0.5f / 127f, VertexElementFormat.SNorm8, p);
+            VertexFormatCodec.EncodeComponent(-0.5f / 127f, VertexElementFormat.SNorm8, p);
             Assert.That((sbyte)p[0], Is.EqualTo(-1), "half a step rounds away from zero");
-            VertexStreamLayout.EncodeComponent(-3f, VertexElementFormat.SNorm16, p);
+            VertexFormatCodec.EncodeComponent(-3f, VertexElementFormat.SNorm16, p);
             Assert.That((short)(p[0] | p[1] << 8), Is.EqualTo(-32767), "clamped to -1, the symmetric code");
-            VertexStreamLayout.EncodeComponent(float.NaN, VertexElementFormat.UNorm16, p);
+            VertexFormatCodec.EncodeComponent(float.NaN, VertexElementFormat.UNorm16, p);
             Assert.That(p[0] | p[1] << 8, Is.EqualTo(0), "NaN becomes 0");
         }
 

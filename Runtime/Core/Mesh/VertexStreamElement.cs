@@ -28,7 +28,7 @@ namespace RealtimeDestruction.Core
         }
 
         /// <summary>Bytes the element takes in a vertex: dimension x component size.</summary>
-        public int Size => Dimension * VertexStreamLayout.ComponentSize(Format);
+        public int Size => Dimension * VertexFormatCodec.ComponentSize(Format);
 
         public bool Equals(VertexStreamElement other) =>
             Channel == other.Channel && Format == other.Format && Dimension == other.Dimension &&

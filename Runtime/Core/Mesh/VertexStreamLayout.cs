@@ -1,7 +1,6 @@
-// Converts between raw vertex buffers (interleaved or split over streams, float, half or normalized) and MeshBuffers.
+// The layout of a raw vertex buffer: which attributes, in which format, in which stream at which offset.
 using System;
 using System.Diagnostics;
-using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -10,23 +9,12 @@ namespace RealtimeDestruction.Core
     /// The layout of a raw vertex buffer as a GPU sees it: up to <see cref="MaxElements"/> attributes
     /// (<see cref="VertexStreamElement"/>) spread over up to <see cref="MaxStreams"/> streams, each stream an array of
     /// vertices of <see cref="Stride"/> bytes. All attributes in one stream is "interleaved"; one attribute per stream
-    /// is "multi-stream" (split). Blittable, so jobs can copy it.
-    /// <para><see cref="Unpack(in VertexStreamLayout, byte**, int, ref MeshBuffers)"/> decodes such a buffer into
-    /// <see cref="MeshBuffers"/> (positions as float3, the rest as the floats of <see cref="ToVertexLayout"/>);
-    /// <see cref="Pack(in VertexStreamLayout, in VertexLayout, float3*, float*, int, byte**)"/> encodes the other way.
-    /// Decoding then encoding with the same layout gives back the same bytes for every format; encoding then decoding
-    /// is exact for Float32 and within half a quantisation step for the others (Float16: 2^-11 relative; UNorm8: 1/510;
-    /// SNorm8: 1/254; UNorm16: 1/131070; SNorm16: 1/65534), values outside a normalized format's range being clamped.</para>
-    /// <para>How an element's components map to the MeshBuffers floats, when the dimensions differ: position, normal
-    /// take x, y, z (a fourth component is dropped on decode and written as 1 for a position, 0 for a normal); a
-    /// tangent or colour with fewer than 4 components gets w = 1 on decode; a 1-component UV becomes a 2-component one
-    /// with v = 0; components an element lacks are 0 on decode and not written on encode.</para>
-    /// <para>Attributes the MeshBuffers lack are written as defaults on encode: normal (0, 0, 1), tangent (1, 0, 0, 1),
-    /// colour (1, 1, 1, 1), UVs 0. Bytes of a stream no element covers are written as 0.</para>
-    /// <para>Misuse (an index, stream or format out of range, an element the layout cannot hold, a negative vertex
-    /// count, a missing stream) throws where collection checks are on (ENABLE_UNITY_COLLECTIONS_CHECKS: the Editor);
-    /// where they are off (a player, whose Burst jobs call this) the call changes nothing and a getter returns 0 or a
-    /// default element. <see cref="TryAdd"/> and <see cref="TrySetStride"/> report the same refusals as false.</para>
+    /// is "multi-stream" (split). Blittable, so jobs can copy it. <see cref="VertexStreamCodec"/> decodes such a
+    /// buffer into <see cref="MeshBuffers"/> and encodes the other way.
+    /// <para>Misuse (an index, stream or format out of range, an element the layout cannot hold) throws where
+    /// collection checks are on (ENABLE_UNITY_COLLECTIONS_CHECKS: the Editor); where they are off (a player, whose
+    /// Burst jobs call this) the call changes nothing and a getter returns 0 or a default element.
+    /// <see cref="TryAdd"/> and <see cref="TrySetStride"/> report the same refusals as false.</para>
     /// </summary>
     [Serializable]
     public unsafe struct VertexStreamLayout
@@ -87,23 +75,6 @@ namespace RealtimeDestruction.Core
             return (uint)stream < MaxStreams ? m_Stride[stream] : 0;
         }
 
-        /// <summary>Bytes of one component of <paramref name="format"/>.</summary>
-        public static int ComponentSize(VertexElementFormat format)
-        {
-            switch (format)
-            {
-                case VertexElementFormat.Float32: return 4;
-                case VertexElementFormat.Float16: return 2;
-                case VertexElementFormat.UNorm8: return 1;
-                case VertexElementFormat.SNorm8: return 1;
-                case VertexElementFormat.UNorm16: return 2;
-                case VertexElementFormat.SNorm16: return 2;
-                default:
-                    CheckFormat(format);
-                    return 0;
-            }
-        }
-
         /// <summary>
         /// Appends an element packed right after the elements already in <paramref name="stream"/> (no padding, as
         /// Unity packs the attributes of SetVertexBufferParams). Throws ArgumentException for a channel already present,
@@ -123,9 +94,9 @@ namespace RealtimeDestruction.Core
         {
             if ((uint)stream >= MaxStreams)
                 return 1;
-            if (ComponentSize(format) == 0)
+            if (VertexFormatCodec.ComponentSize(format) == 0)
                 return 2;
-            return dimension * ComponentSize(format) % 4 != 0 ? 3 : 0;
+            return dimension * VertexFormatCodec.ComponentSize(format) % 4 != 0 ? 3 : 0;
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
@@ -145,7 +116,7 @@ namespace RealtimeDestruction.Core
             int offset = 0;
             for (int i = 0; i < m_ElementCount; i++)
                 if (m_Stream[i] == stream)
-                    offset = math.max(offset, m_Offset[i] + m_Dimension[i] * ComponentSize((VertexElementFormat)m_Format[i]));
+                    offset = math.max(offset, m_Offset[i] + m_Dimension[i] * VertexFormatCodec.ComponentSize((VertexElementFormat)m_Format[i]));
             return offset;
         }
 
@@ -188,7 +159,7 @@ namespace RealtimeDestruction.Core
                 return 5;
             if (element.Offset < 0)
                 return 6;
-            if (ComponentSize(element.Format) == 0)
+            if (VertexFormatCodec.ComponentSize(element.Format) == 0)
                 return 8;
             int s = element.Stream;
             if (m_StrideIsExplicit[s] != 0 && element.Offset + element.Size > m_Stride[s])
@@ -251,7 +222,7 @@ namespace RealtimeDestruction.Core
             if ((uint)stream >= MaxStreams)
                 return 1;
             for (int i = 0; i < m_ElementCount; i++)
-                if (m_Stream[i] == stream && m_Offset[i] + m_Dimension[i] * ComponentSize((VertexElementFormat)m_Format[i]) > bytes)
+                if (m_Stream[i] == stream && m_Offset[i] + m_Dimension[i] * VertexFormatCodec.ComponentSize((VertexElementFormat)m_Format[i]) > bytes)
                     return 2;
             return 0;
         }
@@ -305,158 +276,6 @@ namespace RealtimeDestruction.Core
                 IndexOf(VertexChannel.Color) >= 0, uv);
         }
 
-        /// <summary>
-        /// Decodes <paramref name="vertexCount"/> vertices from <paramref name="streams"/> (one pointer per stream, at
-        /// least <see cref="Stride"/> x <paramref name="vertexCount"/> bytes each; streams without elements may be null)
-        /// into <paramref name="target"/>: its layout becomes <see cref="ToVertexLayout"/> and its positions and
-        /// attributes are replaced; its indices and submeshes are left as they are. The layout must hold a position.
-        /// </summary>
-        public static void Unpack(in VertexStreamLayout layout, byte** streams, int vertexCount, ref MeshBuffers target)
-        {
-            int error = UnpackError(layout, streams, vertexCount);
-            ThrowStreamsError(error);
-            if (error != 0)
-                return;
-            VertexLayout floats = layout.ToVertexLayout();
-            target.Layout = floats;
-            target.Positions.ResizeUninitialized(vertexCount);
-            target.Attributes.ResizeUninitialized(vertexCount * floats.Stride);
-            Unpack(layout, streams, vertexCount, floats, (float3*)target.Positions.GetUnsafePtr(),
-                (float*)target.Attributes.GetUnsafePtr());
-        }
-
-        /// <summary>
-        /// Decodes into caller-owned memory: <paramref name="positions"/> (vertexCount float3) and
-        /// <paramref name="attributes"/> (vertexCount x <paramref name="floats"/>.Stride), <paramref name="floats"/> being
-        /// <see cref="ToVertexLayout"/> of this layout.
-        /// </summary>
-        public static void Unpack(in VertexStreamLayout layout, byte** streams, int vertexCount, in VertexLayout floats,
-            float3* positions, float* attributes)
-        {
-            int stride = floats.Stride;
-            float4* value = stackalloc float4[1];
-            for (int e = 0; e < layout.m_ElementCount; e++)
-            {
-                var channel = (VertexChannel)layout.m_Channel[e];
-                var format = (VertexElementFormat)layout.m_Format[e];
-                int dimension = layout.m_Dimension[e];
-                int streamStride = layout.m_Stride[layout.m_Stream[e]];
-                byte* source = streams[layout.m_Stream[e]] + layout.m_Offset[e];
-                int componentSize = ComponentSize(format);
-                float4 padding = DecodePadding(channel);
-                int target = TargetOffset(floats, channel, out int targetCount);
-                for (int v = 0; v < vertexCount; v++)
-                {
-                    byte* p = source + (long)v * streamStride;
-                    *value = padding;
-                    float* components = (float*)value;
-                    for (int k = 0; k < dimension; k++)
-                        components[k] = DecodeComponent(p + k * componentSize, format);
-                    if (channel == VertexChannel.Position)
-                    {
-                        positions[v] = value->xyz;
-                    }
-                    else
-                    {
-                        float* dst = attributes + (long)v * stride + target;
-                        for (int k = 0; k < targetCount; k++)
-                            dst[k] = components[k];
-                    }
-                }
-            }
-        }
-
-        /// <summary>
-        /// Encodes every vertex of <paramref name="source"/> into <paramref name="streams"/> (one pointer per stream, at
-        /// least <see cref="Stride"/> x vertex count bytes each; streams without elements may be null). See the type's
-        /// summary for missing attributes and differing dimensions.
-        /// </summary>
-        public static void Pack(in VertexStreamLayout layout, in MeshBuffers source, byte** streams)
-        {
-            Pack(layout, source.Layout, (float3*)source.Positions.GetUnsafeReadOnlyPtr(),
-                (float*)source.Attributes.GetUnsafeReadOnlyPtr(), source.VertexCount, streams);
-        }
-
-        /// <summary>
-        /// Encodes <paramref name="vertexCount"/> vertices, <paramref name="positions"/> and <paramref name="attributes"/>
-        /// (laid out by <paramref name="sourceLayout"/>), into <paramref name="streams"/>.
-        /// </summary>
-        public static void Pack(in VertexStreamLayout layout, in VertexLayout sourceLayout, float3* positions,
-            float* attributes, int vertexCount, byte** streams)
-        {
-            int error = vertexCount < 0 ? 2 : MissingStream(layout, streams, vertexCount) ? 3 : 0;
-            ThrowStreamsError(error);
-            if (error != 0 || vertexCount == 0)
-                return;
-            int streamCount = layout.StreamCount;
-            for (int s = 0; s < streamCount; s++)
-                if (streams[s] != null)
-                    UnsafeUtility.MemClear(streams[s], (long)layout.m_Stride[s] * vertexCount);
-
-            int stride = sourceLayout.Stride;
-            float4* value = stackalloc float4[1];
-            for (int e = 0; e < layout.m_ElementCount; e++)
-            {
-                var channel = (VertexChannel)layout.m_Channel[e];
-                var format = (VertexElementFormat)layout.m_Format[e];
-                int dimension = layout.m_Dimension[e];
-                int streamStride = layout.m_Stride[layout.m_Stream[e]];
-                byte* destination = streams[layout.m_Stream[e]] + layout.m_Offset[e];
-                int componentSize = ComponentSize(format);
-                float4 defaults = EncodeDefault(channel);
-                int sourceOffset = TargetOffset(sourceLayout, channel, out int sourceCount);
-                for (int v = 0; v < vertexCount; v++)
-                {
-                    *value = defaults;
-                    float* components = (float*)value;
-                    if (channel == VertexChannel.Position)
-                    {
-                        value->xyz = positions[v];
-                    }
-                    else if (sourceOffset >= 0)
-                    {
-                        float* src = attributes + (long)v * stride + sourceOffset;
-                        for (int k = 0; k < sourceCount; k++)
-                            components[k] = src[k];
-                    }
-                    byte* p = destination + (long)v * streamStride;
-                    for (int k = 0; k < dimension; k++)
-                        EncodeComponent(components[k], format, p + k * componentSize);
-                }
-            }
-        }
-
-        static int UnpackError(in VertexStreamLayout layout, byte** streams, int vertexCount)
-        {
-            if (layout.IndexOf(VertexChannel.Position) < 0)
-                return 1;
-            if (vertexCount < 0)
-                return 2;
-            return MissingStream(layout, streams, vertexCount) ? 3 : 0;
-        }
-
-        // True when vertices are to be read or written and a stream that holds an element has no memory.
-        static bool MissingStream(in VertexStreamLayout layout, byte** streams, int vertexCount)
-        {
-            if (vertexCount <= 0)
-                return false;
-            for (int i = 0; i < layout.m_ElementCount; i++)
-                if (streams[layout.m_Stream[i]] == null)
-                    return true;
-            return false;
-        }
-
-        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        static void ThrowStreamsError(int error)
-        {
-            switch (error)
-            {
-                case 1: throw new ArgumentException("the vertex stream layout has no position", "layout");
-                case 2: throw new ArgumentOutOfRangeException("vertexCount", "negative vertex count");
-                case 3: throw new ArgumentNullException("streams", "a stream that holds an element is null");
-            }
-        }
-
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         void CheckElementIndex(int index)
         {
@@ -469,174 +288,6 @@ namespace RealtimeDestruction.Core
         {
             if ((uint)stream >= MaxStreams)
                 throw new ArgumentOutOfRangeException("stream", "stream 0 to 11");
-        }
-
-        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        static void CheckFormat(VertexElementFormat format)
-        {
-            throw new ArgumentOutOfRangeException("format", "not a real-number vertex format");
-        }
-
-        /// <summary>Offset and float count of <paramref name="channel"/> in <paramref name="floats"/>; -1 and 0 when absent
-        /// (3 for a position, which lives outside the attribute stream, at offset -1).</summary>
-        static int TargetOffset(in VertexLayout floats, VertexChannel channel, out int count)
-        {
-            switch (channel)
-            {
-                case VertexChannel.Position:
-                    count = 3;
-                    return -1;
-                case VertexChannel.Normal:
-                    count = floats.HasNormals ? 3 : 0;
-                    return floats.NormalOffset;
-                case VertexChannel.Tangent:
-                    count = floats.HasTangents ? 4 : 0;
-                    return floats.TangentOffset;
-                case VertexChannel.Color:
-                    count = floats.HasColors ? 4 : 0;
-                    return floats.ColorOffset;
-                default:
-                    int uv = channel - VertexChannel.TexCoord0;
-                    count = floats.UvDimension(uv);
-                    return floats.UvOffset(uv);
-            }
-        }
-
-        /// <summary>What a decoded value holds before its components are read: w = 1 for tangents and colours.</summary>
-        static float4 DecodePadding(VertexChannel channel)
-        {
-            return channel == VertexChannel.Tangent || channel == VertexChannel.Color
-                ? new float4(0f, 0f, 0f, 1f)
-                : float4.zero;
-        }
-
-        /// <summary>What is encoded where the MeshBuffers lack the attribute (and for a position's w).</summary>
-        static float4 EncodeDefault(VertexChannel channel)
-        {
-            switch (channel)
-            {
-                case VertexChannel.Position: return new float4(0f, 0f, 0f, 1f);
-                case VertexChannel.Normal: return new float4(0f, 0f, 1f, 0f);
-                case VertexChannel.Tangent: return new float4(1f, 0f, 0f, 1f);
-                case VertexChannel.Color: return new float4(1f, 1f, 1f, 1f);
-                default: return float4.zero;
-            }
-        }
-
-        /// <summary>Reads one component of <paramref name="format"/> at <paramref name="p"/> (any alignment).</summary>
-        public static float DecodeComponent(byte* p, VertexElementFormat format)
-        {
-            switch (format)
-            {
-                case VertexElementFormat.Float32:
-                    return UnsafeUtility.ReadArrayElement<float>(p, 0);
-                case VertexElementFormat.Float16:
-                    return HalfToFloat(ReadUInt16(p));
-                case VertexElementFormat.UNorm8:
-                    return p[0] * (1f / 255f);
-                case VertexElementFormat.SNorm8:
-                    return math.max((sbyte)p[0] * (1f / 127f), -1f);
-                case VertexElementFormat.UNorm16:
-                    return ReadUInt16(p) * (1f / 65535f);
-                case VertexElementFormat.SNorm16:
-                    return math.max((short)ReadUInt16(p) * (1f / 32767f), -1f);
-                default:
-                    CheckFormat(format);
-                    return 0f;
-            }
-        }
-
-        /// <summary>Writes <paramref name="value"/> as one component of <paramref name="format"/> at <paramref name="p"/>:
-        /// half precision rounds to nearest even (overflow to infinity); normalized formats clamp to their range and
-        /// round to the nearest code (halves away from zero); NaN becomes 0 in normalized formats.</summary>
-        public static void EncodeComponent(float value, VertexElementFormat format, byte* p)
-        {
-            switch (format)
-            {
-                case VertexElementFormat.Float32:
-                    UnsafeUtility.WriteArrayElement(p, 0, value);
-                    break;
-                case VertexElementFormat.Float16:
-                    WriteUInt16(p, FloatToHalf(value));
-                    break;
-                case VertexElementFormat.UNorm8:
-                    p[0] = (byte)Quantize(value, 0f, 255f);
-                    break;
-                case VertexElementFormat.SNorm8:
-                    p[0] = (byte)(sbyte)Quantize(value, -1f, 127f);
-                    break;
-                case VertexElementFormat.UNorm16:
-                    WriteUInt16(p, (ushort)Quantize(value, 0f, 65535f));
-                    break;
-                case VertexElementFormat.SNorm16:
-                    WriteUInt16(p, (ushort)(short)Quantize(value, -1f, 32767f));
-                    break;
-                default:
-                    CheckFormat(format);
-                    break;
-            }
-        }
-
-        /// <summary>clamp(value, min, 1) x scale rounded to the nearest integer, halves away from zero; NaN gives 0.</summary>
-        static int Quantize(float value, float min, float scale)
-        {
-            if (math.isnan(value))
-                return 0;
-            float scaled = math.clamp(value, min, 1f) * scale;
-            return scaled >= 0f ? (int)(scaled + 0.5f) : -(int)(-scaled + 0.5f);
-        }
-
-        static ushort ReadUInt16(byte* p) => (ushort)(p[0] | (p[1] << 8));
-
-        static void WriteUInt16(byte* p, ushort value)
-        {
-            p[0] = (byte)value;
-            p[1] = (byte)(value >> 8);
-        }
-
-        /// <summary>The float of an IEEE 754 half (little-endian bits), subnormals, infinities and NaN included.</summary>
-        public static float HalfToFloat(ushort half)
-        {
-            uint sign = (uint)(half & 0x8000) << 16;
-            uint exponent = (uint)(half >> 10) & 0x1Fu;
-            uint mantissa = half & 0x3FFu;
-            if (exponent == 0)
-            {
-                float magnitude = mantissa * (1f / 16777216f); // mantissa x 2^-24
-                return sign != 0 ? -magnitude : magnitude;
-            }
-            if (exponent == 31)
-                return math.asfloat(sign | 0x7F800000u | (mantissa << 13));
-            return math.asfloat(sign | ((exponent + 112u) << 23) | (mantissa << 13));
-        }
-
-        /// <summary>The IEEE 754 half nearest <paramref name="value"/> (ties to even): above 65519.99 becomes infinity,
-        /// below 2^-25 becomes a signed zero, NaN stays NaN.</summary>
-        public static ushort FloatToHalf(float value)
-        {
-            uint bits = math.asuint(value);
-            uint sign = (bits >> 16) & 0x8000u;
-            uint magnitude = bits & 0x7FFFFFFFu;
-            if (magnitude >= 0x7F800000u) // infinity or NaN (keeps a quiet NaN)
-                return (ushort)(sign | (magnitude > 0x7F800000u ? 0x7E00u : 0x7C00u));
-            if (magnitude >= 0x477FF000u) // 65520 and above round to infinity
-                return (ushort)(sign | 0x7C00u);
-            if (magnitude < 0x38800000u) // below 2^-14: a half subnormal, mantissa = round(|value| x 2^24)
-            {
-                int shift = 126 - (int)(magnitude >> 23);
-                if (shift > 24)
-                    return (ushort)sign;
-                uint full = (magnitude & 0x7FFFFFu) | 0x800000u;
-                uint quotient = full >> shift;
-                uint remainder = full & ((1u << shift) - 1u);
-                uint halfway = 1u << (shift - 1);
-                if (remainder > halfway || (remainder == halfway && (quotient & 1u) != 0))
-                    quotient++;
-                return (ushort)(sign | quotient);
-            }
-            uint rebiased = magnitude - 0x38000000u; // exponent 127 bias -> 15 bias
-            uint rounded = rebiased + 0x0FFFu + ((rebiased >> 13) & 1u);
-            return (ushort)(sign | (rounded >> 13));
         }
     }
 }

@@ -83,7 +83,7 @@ namespace Unity.Collections
             Assert.That(violations, Is.Empty, string.Join("\n", violations));
             Assert.That(analysed, Has.Some.Contains("MeshWriteJob.Execute"));
             Assert.That(analysed, Has.Some.Contains("MeshBridge.TryWriteMeshData"), "what the job calls is analysed too");
-            Assert.That(analysed, Has.Some.Contains("VertexStreamLayout.Pack"), "and what that calls in Core");
+            Assert.That(analysed, Has.Some.Contains("VertexStreamCodec.Pack"), "and what that calls in Core");
         }
 
         // ---- fields, by reflection --------------------------------------------------------------------------------
