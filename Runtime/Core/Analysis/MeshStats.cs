@@ -240,8 +240,8 @@ namespace RealtimeDestruction.Core
                 if (parent[a] < 0) { parent[a] = a; report.UsedVertexCount++; }
                 if (parent[b] < 0) { parent[b] = b; report.UsedVertexCount++; }
                 if (parent[c] < 0) { parent[c] = c; report.UsedVertexCount++; }
-                Union(parent, a, b);
-                Union(parent, a, c);
+                UnionFind.UnionByLowestIndex(parent, a, b);
+                UnionFind.UnionByLowestIndex(parent, a, c);
             }
             for (int w = 0; w < welded; w++)
                 start[w + 1] += start[w];
@@ -312,29 +312,6 @@ namespace RealtimeDestruction.Core
             int lo = forward ? from : to;
             int hi = forward ? to : from;
             entries[start[lo]++] = (hi << 1) | (forward ? 1 : 0);
-        }
-
-        static int Find(int* parent, int i)
-        {
-            while (parent[i] != i)
-            {
-                int grand = parent[parent[i]];
-                parent[i] = grand;
-                i = grand;
-            }
-            return i;
-        }
-
-        static void Union(int* parent, int a, int b)
-        {
-            int ra = Find(parent, a);
-            int rb = Find(parent, b);
-            if (ra == rb)
-                return;
-            if (ra < rb)
-                parent[rb] = ra;
-            else
-                parent[ra] = rb;
         }
     }
 }

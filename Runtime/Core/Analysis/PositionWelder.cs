@@ -110,19 +110,6 @@ namespace RealtimeDestruction.Core
                    math.abs(p.z) < float.PositiveInfinity;
         }
 
-        internal static uint HashExact(float3 p)
-        {
-            // +0 turns -0 into +0, so positions that compare equal hash alike.
-            uint x = math.asuint(p.x + 0f);
-            uint y = math.asuint(p.y + 0f);
-            uint z = math.asuint(p.z + 0f);
-            uint h = x * 0x8DA6B343u ^ y * 0xD8163841u ^ z * 0xCB1AB31Fu;
-            h ^= h >> 15;
-            h *= 0x2C1B3C6Du;
-            h ^= h >> 12;
-            return h;
-        }
-
         static uint HashCell(int x, int y, int z)
         {
             uint h = (uint)x * 0x8DA6B343u ^ (uint)y * 0xD8163841u ^ (uint)z * 0xCB1AB31Fu;
@@ -130,12 +117,6 @@ namespace RealtimeDestruction.Core
             h *= 0x2C1B3C6Du;
             h ^= h >> 12;
             return h;
-        }
-
-        static int TableCapacity(int count)
-        {
-            // Load factor at most 1/2.
-            return math.ceilpow2(math.max(16, count * 2));
         }
 
         /// <summary>
@@ -147,7 +128,7 @@ namespace RealtimeDestruction.Core
         {
             if (count <= 0)
                 return 0;
-            int capacity = TableCapacity(count);
+            int capacity = ExactPositionTable.Capacity(count);
             table.ResizeUninitialized(capacity);
             WeldExact(positions, count, ids, (int*)table.GetUnsafePtr(), capacity);
             return NumberClusters(ids, count);
@@ -156,7 +137,7 @@ namespace RealtimeDestruction.Core
         // Stage 1: parent[i] = the first vertex with exactly the same position (i itself when it is the first).
         static void WeldExact(float3* positions, int count, int* parent, AllocatorManager.AllocatorHandle allocator)
         {
-            int capacity = TableCapacity(count);
+            int capacity = ExactPositionTable.Capacity(count);
             var table = new NativeList<int>(capacity, allocator);
             table.ResizeUninitialized(capacity);
             WeldExact(positions, count, parent, (int*)table.GetUnsafePtr(), capacity);
@@ -174,36 +155,12 @@ namespace RealtimeDestruction.Core
                 parent[i] = i;
                 if (!IsFinite(p))
                     continue;
-                int slot = (int)(HashExact(p) & (uint)mask);
-                while (true)
-                {
-                    int j = slots[slot];
-                    if (j < 0)
-                    {
-                        slots[slot] = i;
-                        break;
-                    }
-                    float3 q = positions[j];
-                    if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    {
-                        parent[i] = j;
-                        break;
-                    }
-                    slot = (slot + 1) & mask;
-                }
+                int first = ExactPositionTable.Find(slots, mask, positions, p, out int slot);
+                if (first < 0)
+                    slots[slot] = i;
+                else
+                    parent[i] = first;
             }
-        }
-
-        static int Find(int* parent, int i)
-        {
-            // Path halving; every step moves to a smaller index.
-            while (parent[i] != i)
-            {
-                int grand = parent[parent[i]];
-                parent[i] = grand;
-                i = grand;
-            }
-            return i;
         }
 
         // The cell of a coordinate, and (through `side`) which neighbour its tolerance can reach: -1 when the
@@ -233,7 +190,7 @@ namespace RealtimeDestruction.Core
             double inverseCell = 1.0 / (tolerance * k_CellScale);
             double toleranceSq = (double)tolerance * tolerance;
 
-            int capacity = TableCapacity(unique);
+            int capacity = ExactPositionTable.Capacity(unique);
             int mask = capacity - 1;
             var cellKeys = new NativeList<int3>(capacity, allocator);
             var cellHeads = new NativeList<int>(capacity, allocator);
@@ -277,7 +234,7 @@ namespace RealtimeDestruction.Core
                     }
                     for (int j = head; j >= 0; j = next[j])
                     {
-                        int rj = Find(parent, j);
+                        int rj = UnionFind.Find(parent, j);
                         if (rj == root)
                             continue;
                         float3 q = positions[j];

@@ -35,7 +35,7 @@ namespace RealtimeDestruction.Core
         /// <summary>Empties the set, sized for <paramref name="expectedCount"/> positions without growing.</summary>
         public void Reset(int expectedCount)
         {
-            int capacity = math.ceilpow2(math.max(16, expectedCount * 2));
+            int capacity = ExactPositionTable.Capacity(expectedCount);
             if (m_Buckets.Length != capacity)
                 m_Buckets.ResizeUninitialized(capacity);
             UnsafeUtility.MemSet(m_Buckets.GetUnsafePtr(), 0xFF, (long)capacity * sizeof(int));
@@ -43,33 +43,10 @@ namespace RealtimeDestruction.Core
             m_Mask = capacity - 1;
         }
 
-        static int Slot(float3 p, int mask)
-        {
-            // Adding +0 turns -0 into +0, so equal positions hash alike.
-            uint3 u = math.asuint(p + 0f);
-            uint h = u.x * 0x8DA6B343u ^ u.y * 0xD8163841u ^ u.z * 0xCB1AB31Fu;
-            h ^= h >> 15;
-            h *= 0x2C1B3C6Du;
-            h ^= h >> 12;
-            return (int)(h & (uint)mask);
-        }
-
         /// <summary>The id of <paramref name="p"/>, or -1 when it was never added.</summary>
         public int Find(float3 p)
         {
-            int* buckets = m_Buckets.GetUnsafePtr();
-            float3* points = m_Points.GetUnsafePtr();
-            int slot = Slot(p, m_Mask);
-            while (true)
-            {
-                int id = buckets[slot];
-                if (id < 0)
-                    return -1;
-                float3 q = points[id];
-                if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    return id;
-                slot = (slot + 1) & m_Mask;
-            }
+            return ExactPositionTable.Find(m_Buckets.GetUnsafePtr(), m_Mask, m_Points.GetUnsafePtr(), p, out _);
         }
 
         /// <summary>The id of <paramref name="p"/>, adding it when new.</summary>
@@ -78,22 +55,13 @@ namespace RealtimeDestruction.Core
             if ((m_Points.Length + 1) * 2 > m_Mask + 1)
                 Grow();
             int* buckets = m_Buckets.GetUnsafePtr();
-            int slot = Slot(p, m_Mask);
-            while (true)
-            {
-                int id = buckets[slot];
-                if (id < 0)
-                {
-                    id = m_Points.Length;
-                    m_Points.Add(p);
-                    buckets[slot] = id;
-                    return id;
-                }
-                float3 q = m_Points.GetUnsafePtr()[id];
-                if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    return id;
-                slot = (slot + 1) & m_Mask;
-            }
+            int id = ExactPositionTable.Find(buckets, m_Mask, m_Points.GetUnsafePtr(), p, out int slot);
+            if (id >= 0)
+                return id;
+            id = m_Points.Length;
+            m_Points.Add(p);
+            buckets[slot] = id;
+            return id;
         }
 
         void Grow()
@@ -106,7 +74,7 @@ namespace RealtimeDestruction.Core
             float3* points = m_Points.GetUnsafePtr();
             for (int id = 0; id < m_Points.Length; id++)
             {
-                int slot = Slot(points[id], m_Mask);
+                int slot = (int)(ExactPositionTable.Hash(points[id]) & (uint)m_Mask);
                 while (buckets[slot] >= 0)
                     slot = (slot + 1) & m_Mask;
                 buckets[slot] = id;

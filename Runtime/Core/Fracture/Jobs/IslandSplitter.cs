@@ -1,7 +1,6 @@
 // Splits a mesh into its connected parts (islands), connected through welded positions, in expected linear time.
 using System;
 using System.Diagnostics;
-using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -31,9 +30,11 @@ namespace RealtimeDestruction.Core
     /// holds for an output batch or scratch that is not created, a layout other than the mesh's and a negative extra
     /// submesh count: programming errors, checked under that define only.</item>
     /// <item>Cost: expected O(vertices + indices + parts x submeshes) time: a union-find over vertex indices (union
-    /// by size, path halving), then an exact-position hash table over the vertices outside its largest set.
-    /// Memory: only growth of the output batch and of the caller's <see cref="IslandScratch"/>. Single-threaded;
-    /// separate calls with separate scratch and output may run concurrently.</item>
+    /// by size, path halving; <see cref="UnionFind"/>), then an exact-position hash table
+    /// (<see cref="ExactPositionTable"/>) over the vertices outside its largest set (<see cref="IslandLabeler"/>),
+    /// then one copy pass (<see cref="IslandWriter"/>). Memory: only growth of the output batch and of the caller's
+    /// <see cref="IslandScratch"/>. Single-threaded; separate calls with separate scratch and output may run
+    /// concurrently.</item>
     /// </list>
     /// </summary>
     internal static unsafe class IslandSplitter
@@ -45,7 +46,7 @@ namespace RealtimeDestruction.Core
         {
             if (!CheckInput(mesh, ref scratch))
                 return 0;
-            return Label(mesh, ref scratch);
+            return IslandLabeler.Label(mesh, ref scratch);
         }
 
         /// <summary>
@@ -65,63 +66,9 @@ namespace RealtimeDestruction.Core
             int parts = CountCutOutput(mesh, ref scratch);
             merged = parts > math.max(1, maxParts);
             if (merged)
-                parts = MergeSmallest(mesh, parts, math.max(1, maxParts), ref scratch);
+                parts = IslandLabeler.MergeSmallest(mesh, parts, math.max(1, maxParts), ref scratch);
             Append(mesh, parts, ref output, ref scratch, extraSubMeshes);
             return parts;
-        }
-
-        // Relabels the parts that Label left in scratch so that only `keep` remain: the keep - 1 largest by triangle
-        // count, and one part holding all the others. Returns the new part count. Linear: a counting pass over the
-        // part sizes finds the size threshold instead of sorting.
-        static int MergeSmallest(in MeshBuffers mesh, int parts, int keep, ref IslandScratch scratch)
-        {
-            if (keep <= 1)
-                return 1; // one part: the mesh as it is
-            int vertexCount = mesh.VertexCount;
-            int triangleCount = mesh.IndexCount / 3;
-            int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
-            int* vertexPart = scratch.VertexPart.GetUnsafePtr();
-
-            scratch.PartVertexStart.ResizeUninitialized(parts);
-            int* size = scratch.PartVertexStart.GetUnsafePtr();
-            UnsafeUtility.MemClear(size, (long)parts * sizeof(int));
-            for (int t = 0; t < triangleCount; t++)
-                size[trianglePart[t]]++;
-
-            // histogram[s]: parts of s triangles. Walking down from the largest size finds the threshold: every part
-            // larger than it stays, and of the parts exactly at it the first `atThreshold` (in part order) too.
-            scratch.PartIndexCursor.ResizeUninitialized(math.max(parts, triangleCount + 1));
-            int* histogram = scratch.PartIndexCursor.GetUnsafePtr();
-            UnsafeUtility.MemClear(histogram, (long)(triangleCount + 1) * sizeof(int));
-            for (int p = 0; p < parts; p++)
-                histogram[size[p]]++;
-            int wanted = keep - 1, above = 0, threshold = triangleCount;
-            while (threshold > 0 && above + histogram[threshold] < wanted)
-                above += histogram[threshold--];
-            int atThreshold = wanted - above;
-
-            // New numbers in part order, so the parts stay numbered by their first triangle; the merged part takes
-            // the place of its first member.
-            int* newPart = histogram;
-            int next = 0, mergedPart = -1;
-            for (int p = 0; p < parts; p++)
-            {
-                bool stays = size[p] > threshold || (size[p] == threshold && atThreshold-- > 0);
-                if (stays)
-                    newPart[p] = next++;
-                else
-                {
-                    if (mergedPart < 0)
-                        mergedPart = next++;
-                    newPart[p] = mergedPart;
-                }
-            }
-            for (int t = 0; t < triangleCount; t++)
-                trianglePart[t] = newPart[trianglePart[t]];
-            for (int v = 0; v < vertexCount; v++)
-                if (vertexPart[v] >= 0)
-                    vertexPart[v] = newPart[vertexPart[v]];
-            return next;
         }
 
         /// <summary>
@@ -133,7 +80,7 @@ namespace RealtimeDestruction.Core
             CheckScratch(scratch);
             if (!scratch.IsCreated || mesh.VertexCount == 0 || mesh.IndexCount == 0)
                 return 0;
-            return Label(mesh, ref scratch);
+            return IslandLabeler.Label(mesh, ref scratch);
         }
 
         /// <summary>
@@ -154,7 +101,7 @@ namespace RealtimeDestruction.Core
         {
             if (!OutputUsable(mesh, output, extraSubMeshes) || !CheckInput(mesh, ref scratch))
                 return 0;
-            int parts = Label(mesh, ref scratch);
+            int parts = IslandLabeler.Label(mesh, ref scratch);
             Append(mesh, parts, ref output, ref scratch, extraSubMeshes);
             return parts;
         }
@@ -205,7 +152,7 @@ namespace RealtimeDestruction.Core
             }
             else if (parts > 1)
             {
-                WriteParts(mesh, parts, ref output, ref scratch, extraSubMeshes);
+                IslandWriter.WriteParts(mesh, parts, ref output, ref scratch, extraSubMeshes);
             }
         }
 
@@ -239,289 +186,6 @@ namespace RealtimeDestruction.Core
                     throw new ArgumentException("IslandSplitter: the attribute count is not vertex count x stride");
                 default:
                     throw new ArgumentException("IslandSplitter: the mesh is not created");
-            }
-        }
-
-        static int Find(int* parent, int count, int i)
-        {
-            // Path halving: every visited node skips to its grandparent.
-            KernelChecks.Index(i, count);
-            int steps = count;
-            while (parent[i] >= 0)
-            {
-                KernelChecks.Step(ref steps);
-                int p = parent[i];
-                KernelChecks.Index(p, count);
-                int grand = parent[p];
-                if (grand < 0)
-                    return p;
-                parent[i] = grand;
-                i = grand;
-            }
-            return i;
-        }
-
-        // Joins the sets of roots a and b (a != b) and returns the new root. Roots hold -(size): the smaller
-        // set goes under the larger.
-        static int Link(int* parent, int count, int a, int b)
-        {
-            KernelChecks.Index(a, count);
-            KernelChecks.Index(b, count);
-            if (parent[a] > parent[b])
-            {
-                int t = a;
-                a = b;
-                b = t;
-            }
-            parent[a] += parent[b];
-            parent[b] = a;
-            return a;
-        }
-
-        // Joins the sets of a and b; false when they were one set already.
-        static bool Union(int* parent, int count, int a, int b)
-        {
-            a = Find(parent, count, a);
-            b = Find(parent, count, b);
-            if (a == b)
-                return false;
-            Link(parent, count, a, b);
-            return true;
-        }
-
-        // Labels the parts, numbered by first triangle, and returns their count. Two steps:
-        // 1. a union-find over vertex indices joins the corners of every triangle (no hashing);
-        // 2. sets that share an exact position (UV seams, the cap against the sides) are joined through a hash
-        //    table of the positions of every vertex outside the largest set, probed by the vertices inside it.
-        //    A mesh that step 1 leaves in one set needs no table; a cut piece's largest set is most of it.
-        // For more than one part, leaves VertexPart (-1 where no triangle reaches) and TrianglePart filled.
-        static int Label(in MeshBuffers mesh, ref IslandScratch scratch)
-        {
-            int vertexCount = mesh.VertexCount;
-            int triangleCount = mesh.IndexCount / 3;
-            float3* positions = mesh.Positions.GetUnsafeReadOnlyPtr();
-            int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
-
-            scratch.Parent.ResizeUninitialized(vertexCount);
-            int* parent = scratch.Parent.GetUnsafePtr();
-            UnsafeUtility.MemSet(parent, 0xFF, (long)vertexCount * sizeof(int)); // every vertex a root of size 1
-            int sets = vertexCount;
-            for (int t = 0; t < triangleCount; t++)
-            {
-                int a = Find(parent, vertexCount, indices[3 * t]);
-                int b = Find(parent, vertexCount, indices[3 * t + 1]);
-                if (a != b)
-                {
-                    a = Link(parent, vertexCount, a, b);
-                    sets--;
-                }
-                int c = Find(parent, vertexCount, indices[3 * t + 2]);
-                if (a != c)
-                {
-                    Link(parent, vertexCount, a, c);
-                    sets--;
-                }
-            }
-
-            // One set left holds every vertex, so every triangle: one part, without labelling the triangles. (More
-            // sets may still be one part when some vertices are used by no triangle; the labelling below decides.)
-            if (sets == 1)
-                return 1;
-            int largest = -1;
-            for (int v = 0; v < vertexCount; v++)
-                if (parent[v] < 0 && (largest < 0 || parent[v] < parent[largest]))
-                    largest = v;
-            int outside = vertexCount + parent[largest];
-            sets -= JoinSharedPositions(positions, vertexCount, parent, largest, outside, ref scratch);
-            if (sets == 1)
-                return 1;
-
-            scratch.RootPart.ResizeUninitialized(vertexCount);
-            int* rootPart = scratch.RootPart.GetUnsafePtr();
-            UnsafeUtility.MemSet(rootPart, 0xFF, (long)vertexCount * sizeof(int));
-            scratch.TrianglePart.ResizeUninitialized(triangleCount);
-            int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
-            int parts = 0;
-            for (int t = 0; t < triangleCount; t++)
-            {
-                int root = Find(parent, vertexCount, indices[3 * t]);
-                if (rootPart[root] < 0)
-                    rootPart[root] = parts++;
-                trianglePart[t] = rootPart[root];
-            }
-            if (parts <= 1)
-                return parts;
-            scratch.VertexPart.ResizeUninitialized(vertexCount);
-            int* vertexPart = scratch.VertexPart.GetUnsafePtr();
-            for (int v = 0; v < vertexCount; v++)
-                vertexPart[v] = rootPart[Find(parent, vertexCount, v)];
-            return parts;
-        }
-
-        // Step 2 of Label: joins every set that has a vertex at the exact position of a vertex of another set, and
-        // returns how many joins it made. Load factor at most 1/2, linear probing; the table holds one vertex per
-        // distinct position outside the largest set.
-        static int JoinSharedPositions(float3* positions, int vertexCount, int* parent, int largest, int outside,
-            ref IslandScratch scratch)
-        {
-            // Which vertices are in the largest set, fixed before any join moves roots.
-            scratch.VertexPart.ResizeUninitialized(vertexCount);
-            int* inLargest = scratch.VertexPart.GetUnsafePtr();
-            for (int v = 0; v < vertexCount; v++)
-                inLargest[v] = Find(parent, vertexCount, v) == largest ? 1 : 0;
-
-            int capacity = math.ceilpow2(math.max(16, outside * 2));
-            int mask = capacity - 1;
-            scratch.Table.ResizeUninitialized(capacity);
-            int* table = scratch.Table.GetUnsafePtr();
-            UnsafeUtility.MemSet(table, 0xFF, (long)capacity * sizeof(int));
-            int joins = 0;
-            for (int v = 0; v < vertexCount; v++)
-            {
-                if (inLargest[v] != 0)
-                    continue;
-                int same = Probe(table, mask, positions, positions[v], out int slot);
-                if (same < 0)
-                    table[slot] = v;
-                else if (Union(parent, vertexCount, same, v))
-                    joins++;
-            }
-            for (int v = 0; v < vertexCount; v++)
-            {
-                if (inLargest[v] == 0)
-                    continue;
-                int same = Probe(table, mask, positions, positions[v], out _);
-                if (same >= 0 && Union(parent, vertexCount, same, v))
-                    joins++;
-            }
-            return joins;
-        }
-
-        // The vertex in the table at exactly p's position, or -1, with slot the empty slot where p would go.
-        static int Probe(int* table, int mask, float3* positions, float3 p, out int slot)
-        {
-            slot = (int)(PositionWelder.HashExact(p) & (uint)mask);
-            while (true)
-            {
-                int j = table[slot];
-                if (j < 0)
-                    return -1;
-                float3 q = positions[j];
-                if (q.x == p.x && q.y == p.y && q.z == p.z)
-                    return j;
-                slot = (slot + 1) & mask;
-            }
-        }
-
-        static void WriteParts(in MeshBuffers mesh, int parts, ref MeshBatch output, ref IslandScratch scratch, int extraSubMeshes)
-        {
-            int vertexCount = mesh.VertexCount;
-            int subMeshCount = mesh.SubMeshCount;
-            int stride = mesh.Layout.Stride;
-            float3* positions = mesh.Positions.GetUnsafeReadOnlyPtr();
-            float* attributes = stride > 0 ? mesh.Attributes.GetUnsafeReadOnlyPtr() : null;
-            int* indices = mesh.Indices.GetUnsafeReadOnlyPtr();
-            SubMeshRange* subMeshes = mesh.SubMeshes.GetUnsafeReadOnlyPtr();
-            int* vertexPart = scratch.VertexPart.GetUnsafePtr();
-            int* trianglePart = scratch.TrianglePart.GetUnsafePtr();
-
-            // Vertices: keep the used ones, numbered within their part in input order.
-            scratch.VertexRemap.ResizeUninitialized(vertexCount);
-            int* remap = scratch.VertexRemap.GetUnsafePtr();
-            UnsafeUtility.MemSet(remap, 0xFF, (long)vertexCount * sizeof(int));
-            int indexCount = mesh.IndexCount;
-            for (int i = 0; i < indexCount; i++)
-                remap[indices[i]] = 0;
-            scratch.PartVertexStart.ResizeUninitialized(parts + 1);
-            int* vertexStart = scratch.PartVertexStart.GetUnsafePtr();
-            UnsafeUtility.MemClear(vertexStart, (long)(parts + 1) * sizeof(int));
-            for (int v = 0; v < vertexCount; v++)
-                if (remap[v] == 0)
-                    remap[v] = vertexStart[vertexPart[v]]++;
-
-            // Indices: count per part and submesh.
-            int cells = parts * subMeshCount;
-            scratch.PartIndexCursor.ResizeUninitialized(cells);
-            int* cursor = scratch.PartIndexCursor.GetUnsafePtr();
-            UnsafeUtility.MemClear(cursor, (long)cells * sizeof(int));
-            for (int s = 0; s < subMeshCount; s++)
-            {
-                int first = subMeshes[s].IndexStart / 3, end = first + subMeshes[s].IndexCount / 3;
-                for (int t = first; t < end; t++)
-                    cursor[trianglePart[t] * subMeshCount + s] += 3;
-            }
-
-            // Entries and submesh ranges; counts become starts (vertices relative to the first part's first vertex,
-            // index cursors absolute in the batch).
-            int vertexBase = output.Positions.Length;
-            int indexBase = output.Indices.Length;
-            int subMeshBase = output.SubMeshes.Length;
-            int entryBase = output.Entries.Length;
-            int partSubMeshes = subMeshCount + extraSubMeshes;
-            output.Entries.ResizeUninitialized(entryBase + parts);
-            output.SubMeshes.ResizeUninitialized(subMeshBase + parts * partSubMeshes);
-            MeshBatchEntry* entries = output.Entries.GetUnsafePtr() + entryBase;
-            SubMeshRange* ranges = output.SubMeshes.GetUnsafePtr() + subMeshBase;
-            int vertexRun = 0, indexRun = 0;
-            for (int p = 0; p < parts; p++)
-            {
-                int partVertices = vertexStart[p];
-                vertexStart[p] = vertexRun;
-                int partIndexStart = indexRun;
-                for (int s = 0; s < subMeshCount; s++)
-                {
-                    int count = cursor[p * subMeshCount + s];
-                    ranges[p * partSubMeshes + s] = new SubMeshRange(indexRun - partIndexStart, count);
-                    cursor[p * subMeshCount + s] = indexBase + indexRun;
-                    indexRun += count;
-                }
-                for (int s = subMeshCount; s < partSubMeshes; s++)
-                    ranges[p * partSubMeshes + s] = new SubMeshRange(indexRun - partIndexStart, 0);
-                entries[p] = new MeshBatchEntry
-                {
-                    VertexStart = vertexBase + vertexRun,
-                    VertexCount = partVertices,
-                    IndexStart = indexBase + partIndexStart,
-                    IndexCount = indexRun - partIndexStart,
-                    SubMeshStart = subMeshBase + p * partSubMeshes,
-                    SubMeshCount = partSubMeshes,
-                };
-                vertexRun += partVertices;
-            }
-
-            // Vertex data.
-            output.Positions.ResizeUninitialized(vertexBase + vertexRun);
-            output.Attributes.ResizeUninitialized((vertexBase + vertexRun) * stride);
-            float3* outPositions = output.Positions.GetUnsafePtr() + vertexBase;
-            float* outAttributes = stride > 0 ? output.Attributes.GetUnsafePtr() + (long)vertexBase * stride : null;
-            for (int v = 0; v < vertexCount; v++)
-            {
-                int local = remap[v];
-                if (local < 0)
-                    continue;
-                int at = vertexStart[vertexPart[v]] + local;
-                outPositions[at] = positions[v];
-                float* from = attributes + (long)v * stride;
-                float* to = outAttributes + (long)at * stride;
-                for (int k = 0; k < stride; k++)
-                    to[k] = from[k];
-            }
-
-            // Index data, submesh by submesh, triangles in input order.
-            output.Indices.ResizeUninitialized(indexBase + indexRun);
-            int* outIndices = output.Indices.GetUnsafePtr();
-            for (int s = 0; s < subMeshCount; s++)
-            {
-                int first = subMeshes[s].IndexStart / 3, end = first + subMeshes[s].IndexCount / 3;
-                for (int t = first; t < end; t++)
-                {
-                    int cell = trianglePart[t] * subMeshCount + s;
-                    int* dst = outIndices + cursor[cell];
-                    dst[0] = remap[indices[3 * t]];
-                    dst[1] = remap[indices[3 * t + 1]];
-                    dst[2] = remap[indices[3 * t + 2]];
-                    cursor[cell] += 3;
-                }
             }
         }
     }
