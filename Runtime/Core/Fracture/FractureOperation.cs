@@ -17,7 +17,7 @@ namespace RealtimeDestruction.Core
     /// its buffers are kept, so a reused operation allocates no managed memory and, once warm, little native
     /// memory. Main thread only. The input must stay alive and unchanged until the operation completes.
     /// The graph is drawn in Documentation~/design/job-graph.md. A <see cref="FracturePattern.Voronoi"/> fracture has
-    /// another graph between the root and the mass jobs (see BuildVoronoi and Documentation~/voronoi.md).
+    /// another graph between the root and the mass jobs (see BuildVoronoi and Documentation~/design/voronoi.md).
     /// </summary>
     public sealed partial class FractureOperation : IDisposable
     {
@@ -146,7 +146,19 @@ namespace RealtimeDestruction.Core
             return notes;
         }
 
+        // Checks the call, then builds the graph of the settings' pattern.
         void Build(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn, bool schedule)
+        {
+            CheckBuildable(input);
+            m_NotingCells = 0;
+            if (settings.Pattern == FracturePattern.Voronoi)
+                BuildVoronoi(input, settings, dependsOn, schedule);
+            else
+                BuildPlanes(input, settings, dependsOn, schedule);
+        }
+
+        // Misuse throws before anything is scheduled: a disposed operation, one still running, an input not created.
+        void CheckBuildable(in MeshBuffers input)
         {
             if (m_Disposed)
                 throw new ObjectDisposedException(nameof(FractureOperation));
@@ -154,17 +166,13 @@ namespace RealtimeDestruction.Core
                 throw new InvalidOperationException("Complete the previous fracture before scheduling another.");
             if (!input.IsCreated)
                 throw new ArgumentException("The input mesh buffers were not created.", nameof(input));
-            m_NotingCells = 0;
-            if (settings.Pattern == FracturePattern.Voronoi)
-            {
-                BuildVoronoi(input, settings, dependsOn, schedule);
-                return;
-            }
+        }
 
-            int generations = math.clamp(settings.Generations, 0, FractureSettings.MaxGenerations);
-            var clamped = settings;
-            clamped.Generations = generations;
-            clamped.MaxPieces = math.max(1, settings.MaxPieces);
+        // The recursive plane graph: the root and the closedness check, the generations, then the result's tail.
+        void BuildPlanes(in MeshBuffers input, in FractureSettings settings, JobHandle dependsOn, bool schedule)
+        {
+            FractureSettings clamped = ClampedForPlanes(settings);
+            int generations = clamped.Generations;
             m_Layout = input.Layout;
             Prepare(generations);
 
@@ -187,35 +195,11 @@ namespace RealtimeDestruction.Core
                     Islands = m_RootIslands,
                     Edges = m_RootEdgeScratch,
                 };
-                m_Handles[0] = Go(root, dependsOn, schedule);
+                m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
                 var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-                closedHandle = Go(closed, dependsOn, schedule);
+                closedHandle = ScheduleOrRun(closed, dependsOn, schedule);
 
-                int interior = input.SubMeshes.Length;
-                for (int g = 1; g <= generations; g++)
-                {
-                    int jobs = 1 << (g - 1);
-                    for (int s = 0; s < jobs; s++)
-                    {
-                        int parent = g == 1 ? 0 : SlotIndex(g - 1, s >> 1);
-                        int slot = SlotIndex(g, s);
-                        var job = new FractureGenerationJob
-                        {
-                            Parent = m_Slots[parent].Meshes,
-                            ParentPieces = m_Slots[parent].Pieces,
-                            ParentBudget = m_Slots[parent].Budget,
-                            Share = g == 1 ? ParentShare.All : (s & 1) == 0 ? ParentShare.FirstHalf : ParentShare.SecondHalf,
-                            Generation = g,
-                            InteriorSubMesh = interior,
-                            Settings = clamped,
-                            Output = m_Slots[slot].Meshes,
-                            OutputPieces = m_Slots[slot].Pieces,
-                            OutputBudget = m_Slots[slot].Budget,
-                            Work = m_Workspaces[WorkspaceIndex(g, s)],
-                        };
-                        m_Handles[slot] = Go(job, m_Handles[parent], schedule);
-                    }
-                }
+                ScheduleGenerations(clamped, input.SubMeshes.Length, schedule);
 
                 int finalJobs = generations == 0 ? 1 : 1 << (generations - 1);
                 ScheduleResult(FinalSlot(generations, 0), finalJobs, clamped.Density, closedHandle, schedule, ref allMass,
@@ -240,6 +224,46 @@ namespace RealtimeDestruction.Core
                 JobHandle.ScheduleBatchedJobs();
         }
 
+        // The settings as the plane graph uses them: generations within 0 to MaxGenerations, a piece budget of at
+        // least 1.
+        static FractureSettings ClampedForPlanes(in FractureSettings settings)
+        {
+            var clamped = settings;
+            clamped.Generations = math.clamp(settings.Generations, 0, FractureSettings.MaxGenerations);
+            clamped.MaxPieces = math.max(1, settings.MaxPieces);
+            return clamped;
+        }
+
+        // For each generation g of 1 to clamped.Generations, one FractureGenerationJob per half of each slot of
+        // generation g - 1, each after the job that wrote its parent slot (the root's for g = 1).
+        void ScheduleGenerations(in FractureSettings clamped, int interiorSubMesh, bool schedule)
+        {
+            for (int g = 1; g <= clamped.Generations; g++)
+            {
+                int jobs = 1 << (g - 1);
+                for (int s = 0; s < jobs; s++)
+                {
+                    int parent = g == 1 ? 0 : SlotIndex(g - 1, s >> 1);
+                    int slot = SlotIndex(g, s);
+                    var job = new FractureGenerationJob
+                    {
+                        Parent = m_Slots[parent].Meshes,
+                        ParentPieces = m_Slots[parent].Pieces,
+                        ParentBudget = m_Slots[parent].Budget,
+                        Share = g == 1 ? ParentShare.All : (s & 1) == 0 ? ParentShare.FirstHalf : ParentShare.SecondHalf,
+                        Generation = g,
+                        InteriorSubMesh = interiorSubMesh,
+                        Settings = clamped,
+                        Output = m_Slots[slot].Meshes,
+                        OutputPieces = m_Slots[slot].Pieces,
+                        OutputBudget = m_Slots[slot].Budget,
+                        Work = m_Workspaces[WorkspaceIndex(g, s)],
+                    };
+                    m_Handles[slot] = ScheduleOrRun(job, m_Handles[parent], schedule);
+                }
+            }
+        }
+
         // Mass jobs for the count final slots from firstSlot on (each after its slot's last job and the closedness check),
         // then the reserve job and one gather job per slot: the tail every pattern's graph ends with.
         void ScheduleResult(int firstSlot, int count, float density, JobHandle closedHandle, bool schedule,
@@ -259,8 +283,8 @@ namespace RealtimeDestruction.Core
                     Sizes = m_Sizes,
                     SizesIndex = s,
                 };
-                JobHandle massHandle = Go(mass, Both(m_Handles[slot], closedHandle, schedule), schedule);
-                allMass = Both(allMass, massHandle, schedule);
+                JobHandle massHandle = ScheduleOrRun(mass, Combine(m_Handles[slot], closedHandle, schedule), schedule);
+                allMass = Combine(allMass, massHandle, schedule);
             }
             var reserve = new FractureReserveJob
             {
@@ -269,7 +293,7 @@ namespace RealtimeDestruction.Core
                 Meshes = m_Gathered.Meshes,
                 Pieces = m_Gathered.Pieces,
             };
-            reserved = Go(reserve, allMass, schedule);
+            reserved = ScheduleOrRun(reserve, allMass, schedule);
             for (int s = 0; s < count; s++)
             {
                 int slot = firstSlot + s;
@@ -286,11 +310,13 @@ namespace RealtimeDestruction.Core
                     Entries = m_Gathered.Meshes.Entries,
                     Pieces = m_Gathered.Pieces,
                 };
-                gathered = Both(gathered, Go(gather, reserved, schedule), schedule);
+                gathered = Combine(gathered, ScheduleOrRun(gather, reserved, schedule), schedule);
             }
         }
 
-        static JobHandle Go<T>(T job, JobHandle dependsOn, bool schedule) where T : struct, IJob
+        // Schedules job after dependsOn, or (the synchronous path, where every earlier job has already run) runs it
+        // now and returns no handle.
+        static JobHandle ScheduleOrRun<T>(T job, JobHandle dependsOn, bool schedule) where T : struct, IJob
         {
             if (schedule)
                 return job.Schedule(dependsOn);
@@ -298,8 +324,9 @@ namespace RealtimeDestruction.Core
             return default;
         }
 
-        // On the synchronous path every job has already run: there is nothing to combine.
-        static JobHandle Both(JobHandle a, JobHandle b, bool schedule) =>
+        // The handle that waits for both a and b; on the synchronous path every job has already run, so there is
+        // nothing to combine.
+        static JobHandle Combine(JobHandle a, JobHandle b, bool schedule) =>
             schedule ? JobHandle.CombineDependencies(a, b) : default;
 
         // The slot of the last generation's job s (the root when there are no generations).

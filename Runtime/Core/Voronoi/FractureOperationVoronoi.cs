@@ -48,15 +48,15 @@ namespace RealtimeDestruction.Core
                     Islands = m_RootIslands,
                     Edges = m_RootEdgeScratch,
                 };
-                m_Handles[0] = Go(root, dependsOn, schedule);
+                m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
                 var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-                closedHandle = Go(closed, dependsOn, schedule);
+                closedHandle = ScheduleOrRun(closed, dependsOn, schedule);
                 var sites = new VoronoiSitesJob { RootPieces = m_Slots[0].Pieces, Settings = clamped, Sites = m_Sites };
-                sitesHandle = Go(sites, m_Handles[0], schedule);
+                sitesHandle = ScheduleOrRun(sites, m_Handles[0], schedule);
 
                 // The cells read whether the input is closed (a closed input's cut that cannot close its section is put
                 // off), so they wait for the closedness check as well as the sites.
-                JobHandle cellsAfter = Both(sitesHandle, closedHandle, schedule);
+                JobHandle cellsAfter = Combine(sitesHandle, closedHandle, schedule);
                 int interior = input.SubMeshes.Length;
                 for (int c = 0; c < cells; c++)
                 {
@@ -74,8 +74,8 @@ namespace RealtimeDestruction.Core
                         Work = m_VoronoiWorkspaces[c % chains],
                         Notes = m_Slots[1 + c].Notes,
                     };
-                    JobHandle after = c >= chains ? Both(cellsAfter, m_Handles[1 + c - chains], schedule) : cellsAfter;
-                    m_Handles[1 + c] = Go(job, after, schedule);
+                    JobHandle after = c >= chains ? Combine(cellsAfter, m_Handles[1 + c - chains], schedule) : cellsAfter;
+                    m_Handles[1 + c] = ScheduleOrRun(job, after, schedule);
                 }
                 ScheduleResult(1, cells, clamped.Density, closedHandle, schedule, ref allMass, ref reserved, ref gathered);
             }
