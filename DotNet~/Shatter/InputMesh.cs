@@ -77,7 +77,7 @@ namespace RealtimeDestruction.Shatter
             try
             {
                 CutStatus status = MeshValidation.Validate(raw, -1);
-                if (status != CutStatus.Cut)
+                if (status != CutStatus.Valid)
                     throw new UsageException(Name(path) + ": " + Describe(status));
                 CheckRange(raw, path);
                 CheckAttributes(raw, path);

@@ -102,7 +102,7 @@ namespace RealtimeDestruction.Shatter
                 using (FractureResult result = Fracture.Run(input.Mesh, settings, Allocator.Persistent))
                 {
                     double fractureMs = clock.Elapsed.TotalMilliseconds;
-                    if (result.Status != CutStatus.Cut)
+                    if (result.Status != CutStatus.Valid)
                         throw new InvalidOperationException("the fracture refused the input: " + result.Status);
                     if (result.Count == 0)
                         throw new InvalidOperationException("the fracture returned no pieces");

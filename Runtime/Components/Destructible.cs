@@ -344,7 +344,7 @@ namespace RealtimeDestruction
         /// break the object.</summary>
         bool Prepare(in FractureResult result)
         {
-            if (result.Status != CutStatus.Cut)
+            if (result.Status != CutStatus.Valid)
             {
                 Debug.LogWarning("Destructible '" + name + "' could not be fractured: " + CutStatusText.Describe(result.Status), this);
                 m_State = State.Intact;

@@ -18,6 +18,7 @@ namespace RealtimeDestruction.Core
                 case CutStatus.AttributeCountMismatch: return "The attribute stream's length is not the vertex count times the layout's stride.";
                 case CutStatus.InvalidPlane: return "The cutting plane's normal is zero or not finite, or its distance is not finite.";
                 case CutStatus.InvalidArguments: return "An output or scratch buffer was not created, or an option is out of range.";
+                case CutStatus.Valid: return "The mesh is valid input.";
                 default: return "Unknown cut status " + (int)status + ".";
             }
         }

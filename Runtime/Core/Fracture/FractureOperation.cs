@@ -136,7 +136,7 @@ namespace RealtimeDestruction.Core
         // a valid input).
         FractureNotes Notes()
         {
-            if ((CutStatus)m_Status[0] != CutStatus.Cut)
+            if ((CutStatus)m_Status[0] != CutStatus.Valid)
                 return FractureNotes.None;
             var notes = (FractureNotes)m_Status[1];
             for (int c = 1; c <= m_NotingCells; c++)

@@ -12,7 +12,7 @@ namespace RealtimeDestruction.Core
     /// </summary>
     public struct FractureResult : IDisposable
     {
-        /// <summary><see cref="CutStatus.Cut"/> on success, else the validation error of the input (no pieces).</summary>
+        /// <summary><see cref="CutStatus.Valid"/> on success, else the validation error of the input (no pieces).</summary>
         public CutStatus Status;
         /// <summary>Fallbacks the fracture took with this input (<see cref="FractureNotes"/>); None for a closed,
         /// outward-wound input within the piece budget.</summary>
@@ -32,7 +32,7 @@ namespace RealtimeDestruction.Core
 
         public FractureResult(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
-            Status = CutStatus.Cut;
+            Status = CutStatus.Valid;
             Notes = FractureNotes.None;
             m_Borrowed = false;
             Meshes = new MeshBatch(layout, 64, 64, allocator);

@@ -32,6 +32,6 @@ namespace RealtimeDestruction.Core
         /// as on it (0 for almost every plane in general position).</summary>
         public int OnPlaneVertexCount;
 
-        public bool IsError => Status >= CutStatus.EmptyMesh;
+        public bool IsError => Status >= CutStatus.EmptyMesh && Status <= CutStatus.InvalidArguments;
     }
 }

@@ -1,8 +1,10 @@
 // What a plane cut did, or why it refused the input.
 namespace RealtimeDestruction.Core
 {
-    /// <summary>Outcome of <see cref="PlaneCut.Cut"/>. Values from <see cref="EmptyMesh"/> on are errors: the
-    /// input was rejected before any work and both outputs are left empty.</summary>
+    /// <summary>Outcome of <see cref="PlaneCut.Cut"/> (<see cref="Cut"/> or <see cref="NotCut"/>), of
+    /// <see cref="MeshValidation.Validate(in MeshBuffers, int)"/> and of a fracture (<see cref="Valid"/>), or why the
+    /// input was refused. The values from <see cref="EmptyMesh"/> to <see cref="InvalidArguments"/> are errors: the
+    /// input was rejected before any work and the outputs are left empty.</summary>
     public enum CutStatus
     {
         /// <summary>The plane crossed the mesh; both outputs hold triangles.</summary>
@@ -26,5 +28,9 @@ namespace RealtimeDestruction.Core
         InvalidPlane = 8,
         /// <summary>An output buffer was not created, or an option is out of range.</summary>
         InvalidArguments = 9,
+        /// <summary>The input passed validation: what <see cref="MeshValidation.Validate(in MeshBuffers, int)"/> reports
+        /// for a usable mesh and <see cref="FractureResult.Status"/> for a fracture that ran (whether or not any plane
+        /// cut). A plane cut never ends with it.</summary>
+        Valid = 10,
     }
 }

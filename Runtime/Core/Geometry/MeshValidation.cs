@@ -8,7 +8,7 @@ namespace RealtimeDestruction.Core
     public static unsafe class MeshValidation
     {
         /// <summary>
-        /// <see cref="CutStatus.Cut"/> when <paramref name="mesh"/> is usable: created, non-empty, finite positions,
+        /// <see cref="CutStatus.Valid"/> when <paramref name="mesh"/> is usable: created, non-empty, finite positions,
         /// whole triangles, indices in range, submeshes tiling the index list in order, attribute stream of
         /// the layout's length, and <paramref name="interiorSubMesh"/> -1 or an existing submesh.
         /// Otherwise the first error found. O(vertices + indices).
@@ -56,7 +56,7 @@ namespace RealtimeDestruction.Core
             }
             if (expectedStart != indexCount)
                 return CutStatus.InvalidSubMeshes;
-            return CutStatus.Cut;
+            return CutStatus.Valid;
         }
     }
 }

@@ -118,16 +118,16 @@ namespace RealtimeDestruction.Core
             else if (options.InteriorSubMesh < -1 || options.InteriorSubMesh >= input.SubMeshCount)
                 result.Status = CutStatus.InvalidSubMeshes;
             else
-                result.Status = CutStatus.Cut;
-            if (result.Status == CutStatus.Cut && !plane.IsValid)
+                result.Status = CutStatus.Valid;
+            if (result.Status == CutStatus.Valid && !plane.IsValid)
                 result.Status = CutStatus.InvalidPlane;
-            if (result.Status == CutStatus.Cut &&
+            if (result.Status == CutStatus.Valid &&
                 (!positive.IsCreated || !negative.IsCreated || !scratch.IsCreated ||
                  !(options.RelativeTolerance >= 0f) || !(options.CapMetresPerUv > 0f)))
                 result.Status = CutStatus.InvalidArguments;
             if (positive.IsCreated) positive.Clear(input.Layout);
             if (negative.IsCreated && !negativeIsTail) negative.Clear(input.Layout);
-            if (result.Status != CutStatus.Cut)
+            if (result.Status != CutStatus.Valid)
                 return result;
 
             // A plane grazing the mesh where two parts of one side meet (a crease on the plane) would pinch a

@@ -38,7 +38,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
         /// tiled entry after entry; the volumes and masses add up to the input's.</summary>
         internal static void CheckPieces(in MeshBuffers input, in FractureSettings settings, in FractureResult result, string context)
         {
-            Assert.That(result.Status, Is.EqualTo(CutStatus.Cut), context);
+            Assert.That(result.Status, Is.EqualTo(CutStatus.Valid), context);
             Assert.That(result.Count, Is.GreaterThan(0), context);
             Assert.That(result.Count, Is.LessThanOrEqualTo(settings.MaxPieces), context + ": piece budget");
             double volume = MeshStats.SignedVolume(input);

@@ -57,7 +57,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             var result = RealtimeDestruction.Core.Fracture.Run(sphere, settings, Allocator.Persistent);
             try
             {
-                Assert.That(result.Status, Is.EqualTo(CutStatus.Cut));
+                Assert.That(result.Status, Is.EqualTo(CutStatus.Valid));
                 Assert.That((result.Notes & FractureNotes.InputOpen) != 0, Is.True, "reported as open");
                 Assert.That((result.Notes & FractureNotes.InputReoriented) == 0, Is.True, "not reoriented: its sign means nothing");
                 for (int i = 0; i < result.Count; i++)

@@ -41,7 +41,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             var result = RealtimeDestruction.Core.Fracture.Run(soup, settings, Allocator.Persistent);
             try
             {
-                Assert.That(result.Status, Is.EqualTo(CutStatus.Cut));
+                Assert.That(result.Status, Is.EqualTo(CutStatus.Valid));
                 Assert.That(result.Count, Is.EqualTo(settings.MaxPieces), "the budget, not 2,000 pieces");
                 Assert.That((result.Notes & FractureNotes.PartsMerged) != 0, Is.True, "the merge is reported");
                 int triangles = 0, largest = 0;

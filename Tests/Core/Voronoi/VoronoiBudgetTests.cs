@@ -34,7 +34,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         static void AssertBudgetAndVolume(in MeshBuffers mesh, in FractureSettings settings, in FractureResult result,
             string context)
         {
-            Assert.That(result.Status, Is.EqualTo(CutStatus.Cut), context);
+            Assert.That(result.Status, Is.EqualTo(CutStatus.Valid), context);
             Assert.That(result.Count, Is.LessThanOrEqualTo(settings.MaxPieces), context + ": the budget");
             double sum = 0;
             for (int i = 0; i < result.Count; i++)

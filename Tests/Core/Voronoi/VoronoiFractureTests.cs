@@ -74,7 +74,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
             var piece = new MeshBuffers(mesh.Layout, 64, 64, 4, Allocator.Persistent);
             try
             {
-                Assert.That(result.Status, Is.EqualTo(CutStatus.Cut));
+                Assert.That(result.Status, Is.EqualTo(CutStatus.Valid));
                 Assert.That(result.Count, Is.GreaterThan(1));
                 float3[] sites = VoronoiInvariants.Sites(mesh, settings);
                 float diagonal = math.length(MeshStats.Bounds(mesh).Size);

@@ -58,7 +58,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         public static int Check(in MeshBuffers input, in FractureSettings settings, in FractureResult result, string context,
             double volumeTolerance = 1e-6, float cellTolerance = 1e-4f, bool oneIsland = true)
         {
-            Assert.That(result.Status, Is.EqualTo(CutStatus.Cut), context);
+            Assert.That(result.Status, Is.EqualTo(CutStatus.Valid), context);
             Assert.That(result.Count, Is.GreaterThan(0), context);
             Assert.That(result.Count, Is.LessThanOrEqualTo(settings.MaxPieces), context + ": piece budget");
             float3[] sites = Sites(input, settings);

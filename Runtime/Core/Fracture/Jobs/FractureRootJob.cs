@@ -37,7 +37,7 @@ namespace RealtimeDestruction.Core
             CutStatus status = MeshValidation.Validate(Input, -1);
             Status[0] = (int)status;
             Status[1] = (int)FractureNotes.None;
-            if (status != CutStatus.Cut)
+            if (status != CutStatus.Valid)
                 return;
             var notes = FractureNotes.None;
             int parts = IslandSplitter.SplitValidated(Input, ref Output, ref Islands, 1, Settings.MaxPieces, out bool merged);

@@ -163,9 +163,9 @@ namespace RealtimeDestruction.Core
             if (!scratch.IsCreated)
                 return false;
             CutStatus status = MeshValidation.Validate(mesh, -1);
-            if (status != CutStatus.Cut && status != CutStatus.EmptyMesh)
+            if (status != CutStatus.Valid && status != CutStatus.EmptyMesh)
                 ThrowInvalid(status);
-            return status == CutStatus.Cut;
+            return status == CutStatus.Valid;
         }
 
         // One literal message per failure (Burst keeps literal exception messages).
