@@ -1,5 +1,6 @@
 // Whole-mesh measures: signed volume, surface area, bounds, and the edge topology after welding positions.
 using System;
+using System.Runtime.CompilerServices;
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
@@ -39,8 +40,7 @@ namespace RealtimeDestruction.Core
             int triangles = indexCount / 3;
             for (int t = 0; t < triangles; t++)
             {
-                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
-                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 // dot(a, cross(b, c)), every product in double.
@@ -82,8 +82,7 @@ namespace RealtimeDestruction.Core
             int triangles = indexCount / 3;
             for (int t = 0; t < triangles; t++)
             {
-                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
-                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 double ux = (double)b.x - a.x, uy = (double)b.y - a.y, uz = (double)b.z - a.z;
@@ -219,8 +218,7 @@ namespace RealtimeDestruction.Core
             // Pass 1: classify triangles, count edges per bucket, join components.
             for (int t = 0; t < triangles; t++)
             {
-                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
-                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
                 {
                     report.InvalidTriangles++;
                     continue;
@@ -249,8 +247,7 @@ namespace RealtimeDestruction.Core
             // Pass 2: fill the buckets (start[w] runs up to the next bucket's start, then is shifted back).
             for (int t = 0; t < triangles; t++)
             {
-                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
-                if ((uint)ia >= (uint)vertexCount || (uint)ib >= (uint)vertexCount || (uint)ic >= (uint)vertexCount)
+                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
                 int a = ids[ia], b = ids[ib], c = ids[ic];
                 if (a == b || b == c || c == a)
@@ -303,6 +300,16 @@ namespace RealtimeDestruction.Core
                     if (parent[w] == w)
                         report.Components++;
 
+        }
+
+        // The corners of triangle t; false when one is outside [0, vertexCount): every measure skips that triangle.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static bool Triangle(int* indices, int t, int vertexCount, out int a, out int b, out int c)
+        {
+            a = indices[3 * t];
+            b = indices[3 * t + 1];
+            c = indices[3 * t + 2];
+            return (uint)a < (uint)vertexCount && (uint)b < (uint)vertexCount && (uint)c < (uint)vertexCount;
         }
 
         // Records the directed edge from -> to in the bucket of its smaller end: (larger end << 1) | (from < to).
