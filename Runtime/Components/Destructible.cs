@@ -76,6 +76,7 @@ namespace RealtimeDestruction
         MeshBuffers m_Input;
         FragmentBatch m_Batch;
         FragmentSpawner.Impact m_Impact;
+        FractureNotes m_Notes;
 
         /// <summary>Raised after the object has broken and its fragments are in the scene (after the original was
         /// deactivated or destroyed), before <see cref="OnFractured"/>.</summary>
@@ -355,6 +356,10 @@ namespace RealtimeDestruction
                 m_State = State.Intact; // every cut missed: nothing broke
                 return false;
             }
+            m_Notes = result.Notes;
+            if ((result.Notes & FractureNotes.SectionUncapped) != 0)
+                Debug.LogWarning("Destructible '" + name + "': a Voronoi section could not be capped, so at least one " +
+                    "fragment is open and the fragments' volumes need not add up to the object's (FractureNotes.SectionUncapped).", this);
             m_Batch = FragmentBatch.Create(result, name, transform.localToWorldMatrix);
             if (m_Batch.Count == 0)
             {
@@ -383,7 +388,7 @@ namespace RealtimeDestruction
             m_Batch.Dispose();
             m_Batch = null;
             var report = new FractureReport(this, fragments, m_Impact.Point, m_Impact.Direction, m_Impact.Speed,
-                m_Impact.Generations, totalMass, m_Impact.Pattern);
+                m_Impact.Generations, totalMass, m_Impact.Pattern, m_Notes);
             // A kept original is deactivated before the events. One to destroy is destroyed after them, so listeners
             // see it alive in Edit Mode too, where only DestroyImmediate is allowed (ObjectUtility.Destroy; in Play
             // Mode Destroy waits for the frame's end anyway). A fragment goes back to the pool only after them, since

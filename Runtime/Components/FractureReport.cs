@@ -13,9 +13,10 @@ namespace RealtimeDestruction
     {
         internal FractureReport(Destructible source, IReadOnlyList<Fragment> fragments, Vector3 impactPoint,
             Vector3 impactDirection, float impactSpeed, int generations, float totalMass,
-            FracturePattern pattern = FracturePattern.Planes)
+            FracturePattern pattern = FracturePattern.Planes, FractureNotes notes = FractureNotes.None)
         {
             Pattern = pattern;
+            Notes = notes;
             Source = source;
             Fragments = fragments;
             ImpactPoint = impactPoint;
@@ -49,5 +50,11 @@ namespace RealtimeDestruction
 
         /// <summary>Sum of the fragments' Rigidbody masses (kg): density x world volume.</summary>
         public float TotalMass { get; }
+
+        /// <summary>The documented fallbacks the fracture took with this object's mesh (<see cref="FractureNotes"/>): an
+        /// inside-out mesh fractured as its outward self, an open mesh whose masses are estimates, parts kept together
+        /// within the budget, a Voronoi section left uncapped. <see cref="FractureNotes.None"/> for a closed,
+        /// outward-wound mesh.</summary>
+        public FractureNotes Notes { get; }
     }
 }

@@ -45,7 +45,7 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
 
         static string StateOf(Destructible d) => s_State.GetValue(d).ToString();
 
-        Destructible MakeBox(float3 size, DestructionMaterial material, bool readable = true)
+        Destructible MakeBox(float3 size, DestructionMaterial material, bool readable = true, bool insideOut = false)
         {
             var go = new GameObject("box");
             m_Created.Add(go);
@@ -53,6 +53,9 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
             var mesh = new Mesh { name = "box mesh" };
             m_Created.Add(mesh);
             MeshBuffers box = BoxShape.Create(size, Allocator.Temp);
+            if (insideOut)
+                for (int i = 0; i < box.Indices.Length; i += 3)
+                    (box.Indices[i + 1], box.Indices[i + 2]) = (box.Indices[i + 2], box.Indices[i + 1]);
             MeshBridge.Write(box, mesh);
             box.Dispose();
             if (!readable)
@@ -120,6 +123,24 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
                 Assert.That(fragment.GetComponent<Rigidbody>().mass, Is.GreaterThan(0f));
             }
             Assert.That(StandInLog.Entries, Has.None.Matches<StandInLog.Entry>(e => e.Level == StandInLog.Level.Error), "no error logged");
+        }
+
+        // The report carries the fracture's notes: none for a closed outward box, InputReoriented for the same box
+        // wound inside out, whose fragments still get positive masses.
+        [Test]
+        public void Report_CarriesTheFractureNotes()
+        {
+            FractureReport outward = MakeBox(new float3(1f), Material(2, 0.01f)).FractureImmediate(Vector3.zero, s_Down, 20f);
+            Assert.That(outward, Is.Not.Null);
+            Assert.That(outward.Notes, Is.EqualTo(FractureNotes.None));
+
+            FractureReport inverted = MakeBox(new float3(1f), Material(2, 0.01f), insideOut: true).FractureImmediate(Vector3.zero, s_Down, 20f);
+            Assert.That(inverted, Is.Not.Null);
+            Assert.That(inverted.Notes, Is.EqualTo(FractureNotes.InputReoriented));
+            Assert.That(inverted.Fragments.Count, Is.EqualTo(outward.Fragments.Count));
+            foreach (Fragment f in inverted.Fragments)
+                Assert.That(f.GetComponent<Rigidbody>().mass, Is.GreaterThan(0f), "fractured as its outward self");
+            Assert.That(inverted.TotalMass, Is.EqualTo(outward.TotalMass).Within(1e-4f * outward.TotalMass));
         }
 
         [Test]
