@@ -52,29 +52,11 @@ namespace RealtimeDestruction.Core
         public static void Unpack(in VertexStreamLayout layout, byte** streams, int vertexCount, in VertexLayout floats,
             float3* positions, float* attributes)
         {
-            int stride = floats.Stride;
-            float4* value = stackalloc float4[1];
-            float* components = (float*)value;
             for (int e = 0; e < layout.ElementCount; e++)
             {
-                var element = new ElementInStreams(layout, streams, e);
-                float4 padding = DecodePadding(element.Channel);
-                int target = FloatOffset(floats, element.Channel, out int targetCount);
+                var element = new ElementInStreams(layout, streams, e, floats, true);
                 for (int v = 0; v < vertexCount; v++)
-                {
-                    *value = padding;
-                    element.Read(v, components);
-                    if (element.Channel == VertexChannel.Position)
-                    {
-                        positions[v] = value->xyz;
-                    }
-                    else
-                    {
-                        float* dst = attributes + (long)v * stride + target;
-                        for (int k = 0; k < targetCount; k++)
-                            dst[k] = components[k];
-                    }
-                }
+                    element.Decode(v, positions, attributes);
             }
         }
 
@@ -105,65 +87,80 @@ namespace RealtimeDestruction.Core
                 if (streams[s] != null)
                     UnsafeUtility.MemClear(streams[s], (long)layout.Stride(s) * vertexCount);
 
-            int stride = sourceLayout.Stride;
-            float4* value = stackalloc float4[1];
-            float* components = (float*)value;
             for (int e = 0; e < layout.ElementCount; e++)
             {
-                var element = new ElementInStreams(layout, streams, e);
-                float4 defaults = EncodeDefault(element.Channel);
-                int sourceOffset = FloatOffset(sourceLayout, element.Channel, out int sourceCount);
+                var element = new ElementInStreams(layout, streams, e, sourceLayout, false);
                 for (int v = 0; v < vertexCount; v++)
-                {
-                    *value = defaults;
-                    if (element.Channel == VertexChannel.Position)
-                    {
-                        value->xyz = positions[v];
-                    }
-                    else if (sourceOffset >= 0)
-                    {
-                        float* src = attributes + (long)v * stride + sourceOffset;
-                        for (int k = 0; k < sourceCount; k++)
-                            components[k] = src[k];
-                    }
-                    element.Write(v, components);
-                }
+                    element.Encode(v, positions, attributes);
             }
         }
 
-        // One element of a layout where it lies in the caller's streams: the encode and decode loops walk it vertex
-        // by vertex.
+        // One element of a layout, where it lies in the caller's streams and where its floats lie in the MeshBuffers
+        // layout: the decode and encode loops walk it vertex by vertex.
         readonly struct ElementInStreams
         {
-            public readonly VertexChannel Channel;
+            readonly VertexChannel m_Channel;
             readonly VertexElementFormat m_Format;
             readonly int m_Dimension;
             readonly int m_ComponentSize;
             readonly int m_VertexStride;
             readonly byte* m_First;
+            readonly int m_FloatStride;
+            readonly int m_FloatOffset;
+            readonly int m_FloatCount;
+            // Decoding: what the value holds before its components are read; encoding: what is written where the
+            // floats lack the attribute.
+            readonly float4 m_Fill;
 
-            public ElementInStreams(in VertexStreamLayout layout, byte** streams, int index)
+            public ElementInStreams(in VertexStreamLayout layout, byte** streams, int index, in VertexLayout floats,
+                bool decoding)
             {
                 VertexStreamElement element = layout.GetElement(index);
-                Channel = element.Channel;
+                m_Channel = element.Channel;
                 m_Format = element.Format;
                 m_Dimension = element.Dimension;
                 m_ComponentSize = VertexFormatCodec.ComponentSize(element.Format);
                 m_VertexStride = layout.Stride(element.Stream);
                 m_First = streams[element.Stream] + element.Offset;
+                m_FloatStride = floats.Stride;
+                m_FloatOffset = FloatOffset(floats, element.Channel, out m_FloatCount);
+                m_Fill = decoding ? DecodePadding(element.Channel) : EncodeDefault(element.Channel);
             }
 
-            // Decodes vertex v's components into components[0 .. dimension - 1].
-            public void Read(int v, float* components)
+            // Reads vertex v's components into its position or its attribute floats.
+            public void Decode(int v, float3* positions, float* attributes)
             {
+                float4 value = m_Fill;
+                float* components = (float*)&value;
                 byte* p = m_First + (long)v * m_VertexStride;
                 for (int k = 0; k < m_Dimension; k++)
                     components[k] = VertexFormatCodec.DecodeComponent(p + k * m_ComponentSize, m_Format);
+                if (m_Channel == VertexChannel.Position)
+                {
+                    positions[v] = value.xyz;
+                    return;
+                }
+                float* destination = attributes + (long)v * m_FloatStride + m_FloatOffset;
+                for (int k = 0; k < m_FloatCount; k++)
+                    destination[k] = components[k];
             }
 
-            // Encodes components[0 .. dimension - 1] as vertex v's.
-            public void Write(int v, float* components)
+            // Writes vertex v's position or attribute floats (the defaults where the floats lack them) as its
+            // components.
+            public void Encode(int v, float3* positions, float* attributes)
             {
+                float4 value = m_Fill;
+                float* components = (float*)&value;
+                if (m_Channel == VertexChannel.Position)
+                {
+                    value.xyz = positions[v];
+                }
+                else if (m_FloatOffset >= 0)
+                {
+                    float* source = attributes + (long)v * m_FloatStride + m_FloatOffset;
+                    for (int k = 0; k < m_FloatCount; k++)
+                        components[k] = source[k];
+                }
                 byte* p = m_First + (long)v * m_VertexStride;
                 for (int k = 0; k < m_Dimension; k++)
                     VertexFormatCodec.EncodeComponent(components[k], m_Format, p + k * m_ComponentSize);
