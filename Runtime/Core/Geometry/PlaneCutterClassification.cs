@@ -52,11 +52,10 @@ namespace RealtimeDestruction.Core
             for (int t = 0; t < triangleCount; t++)
             {
                 int a = m_Indices[3 * t], b = m_Indices[3 * t + 1], c = m_Indices[3 * t + 2];
-                float3 pa = m_Positions[a], pb = m_Positions[b], pc = m_Positions[c];
                 // Degenerate: two corners are the same vertex or the same point. A needle of three distinct
                 // collinear points is kept, since it may be what closes the surface (its float cross product
                 // can round to zero even when its corners differ).
-                if (a == b || b == c || c == a || pa.Equals(pb) || pb.Equals(pc) || pc.Equals(pa))
+                if (a == b || b == c || c == a || SamePoint(a, b) || SamePoint(b, c) || SamePoint(c, a))
                 {
                     m_Class[t] = k_Skip;
                     result.DegenerateTriangleCount++;
@@ -73,8 +72,11 @@ namespace RealtimeDestruction.Core
                 else if (anyNegative)
                     cls = k_Negative;
                 else
+                {
                     // In the plane: to the side the face looks away from, so it closes that side's piece.
+                    float3 pa = m_Positions[a], pb = m_Positions[b], pc = m_Positions[c];
                     cls = math.dot(math.cross(pb - pa, pc - pa), m_Normal) > 0f ? k_Negative : k_Positive;
+                }
                 m_Class[t] = cls;
                 // Pass 2 only needs the crossing triangles and the whole negative ones with an edge on the
                 // plane; listing them here spares it a sweep over every triangle.
@@ -86,6 +88,10 @@ namespace RealtimeDestruction.Core
             }
             return straddles;
         }
+
+        // Whether vertices u and w are at the same point. Equal points have equal plane distances (the same
+        // arithmetic on equal values), so the positions are compared only when the distances are equal.
+        bool SamePoint(int u, int w) => m_Distance[u] == m_Distance[w] && m_Positions[u].Equals(m_Positions[w]);
 
         // Appends the input, after what the target holds (nothing, for a cleared output).
         void CopyWhole(MeshBuffers target)
