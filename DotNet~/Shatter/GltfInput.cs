@@ -66,7 +66,13 @@ namespace RealtimeDestruction.Shatter
             InputFile.Check(path);
             try
             {
-                return ModelRoot.Load(path, new ReadSettings { Validation = ValidationMode.Strict });
+                // External buffers and images are read through the same checks as INPUT (a regular file within the
+                // size limit), so a reference to a device or FIFO neither blocks nor reads without end.
+                string folder = Path.GetDirectoryName(Path.GetFullPath(path));
+                ReadContext context = ReadContext.Create(asset =>
+                    new ArraySegment<byte>(InputFile.ReadReferenced(Path.Combine(folder, asset), name, asset)));
+                context.Validation = ValidationMode.Strict;
+                return context.ReadSchema2(Path.GetFileName(path));
             }
             catch (UsageException) { throw; }
             catch (FileNotFoundException e)

@@ -47,6 +47,35 @@ namespace RealtimeDestruction.Shatter
             catch (IOException e) { throw new UsageException("INPUT cannot be read: " + shown + ": " + e.Message); }
         }
 
+        /// <summary>
+        /// Reads a file another file refers to (a glTF's external buffer or image, <paramref name="shown"/> as the
+        /// reference names it) with the same checks as INPUT: a regular file (links resolved) of 1 to
+        /// <see cref="MaxBytes"/> bytes, refused with a <see cref="UsageException"/> naming <paramref name="owner"/>
+        /// and the reference before it is opened, and read no further than the size the check saw. A missing file is a
+        /// <see cref="FileNotFoundException"/> carrying the reference.
+        /// </summary>
+        public static byte[] ReadReferenced(string path, string owner, string shown)
+        {
+            string what = Escape.Text(owner) + ": the file it refers to, " + Escape.Text(shown) + ",";
+            string resolved = path;
+            if (IsDanglingLink(path))
+                throw new UsageException(what + " is a symbolic link to nothing (dangling or looping)");
+            var info = new FileInfo(path);
+            if (info.LinkTarget != null)
+                resolved = info.ResolveLinkTarget(true).FullName;
+            if (Directory.Exists(resolved))
+                throw new UsageException(what + " is a folder");
+            if (!File.Exists(resolved))
+                throw new FileNotFoundException("missing", shown);
+            long length = new FileInfo(resolved).Length;
+            if (length == 0)
+                throw new UsageException(what + " is empty or not a regular file (a device, FIFO or socket); shatter " +
+                                         "reads only regular files");
+            if (length > MaxBytes)
+                throw new UsageException(what + " has " + length + " bytes, more than the supported " + MaxBytes + " (512 MiB)");
+            return ReadBytes(resolved, length);
+        }
+
         /// <summary>True when <paramref name="path"/> is a symbolic link whose chain ends nowhere or loops
         /// (<see cref="File.Exists"/> is true for such a link itself).</summary>
         public static bool IsDanglingLink(string path)
@@ -74,6 +103,14 @@ namespace RealtimeDestruction.Shatter
         public static string ReadText(string path)
         {
             long length = Check(path);
+            byte[] bytes = ReadBytes(path, length);
+            using (var reader = new StreamReader(new MemoryStream(bytes), Encoding.UTF8, true))
+                return reader.ReadToEnd();
+        }
+
+        // At most length bytes of the file (fewer when it shrank since it was checked).
+        static byte[] ReadBytes(string path, long length)
+        {
             var bytes = new byte[length];
             int read = 0;
             using (var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read))
@@ -86,8 +123,9 @@ namespace RealtimeDestruction.Shatter
                     read += n;
                 }
             }
-            using (var reader = new StreamReader(new MemoryStream(bytes, 0, read), Encoding.UTF8, true))
-                return reader.ReadToEnd();
+            if (read < bytes.Length)
+                Array.Resize(ref bytes, read);
+            return bytes;
         }
     }
 }
