@@ -58,6 +58,7 @@ namespace RealtimeDestruction.Shatter.Tests
             new object[] { new[] { "--impact", "1,nan,2" }, "--impact" },
             new object[] { new[] { "--direction", "0,0,0" }, "--direction" },
             new object[] { new[] { "--threads", "-2" }, "--threads" },
+            new object[] { new[] { "--threads", "0" }, "--threads" },
             new object[] { new[] { "--threads", "1000" }, "--threads" },
             new object[] { new[] { "--seed", "-5" }, "-5" },
             new object[] { new[] { "--material", "cheese", "--speed", "5" }, "cheese" },

@@ -37,6 +37,28 @@ namespace RealtimeDestruction.Shatter.Tests
             Assert.That(File.ReadAllBytes(c.FragmentFiles[0]), Is.Not.EqualTo(File.ReadAllBytes(filesA[0])), "the seed matters");
         }
 
+        // --threads N is N threads in total: 1 is the main thread alone, the most is every worker and the main thread;
+        // the fragments are the same bytes for any N.
+        [Test]
+        public void Run_Threads_CountTheMainThread_SameFragmentsForAnyCount()
+        {
+            int most = ShatterTool.MaxThreads;
+            ShatterOutcome one = m_Harness.Run("one", "--seed", "3", "--generations", "3", "--threads", "1");
+            ShatterOutcome all = m_Harness.Run("all", "--seed", "3", "--generations", "3", "--threads", most.ToString());
+            Assert.That(one.ExitCode, Is.EqualTo(0), one.ToString());
+            Assert.That(all.ExitCode, Is.EqualTo(0), all.ToString());
+            using (JsonDocument a = Summary(one))
+                Assert.That(a.RootElement.GetProperty("settings").GetProperty("threads").GetInt32(), Is.EqualTo(1));
+            using (JsonDocument b = Summary(all))
+                Assert.That(b.RootElement.GetProperty("settings").GetProperty("threads").GetInt32(), Is.EqualTo(most));
+            Assert.That(all.FragmentFiles.Select(Path.GetFileName), Is.EqualTo(one.FragmentFiles.Select(Path.GetFileName)));
+            for (int i = 0; i < one.FragmentFiles.Length; i++)
+                Assert.That(File.ReadAllBytes(all.FragmentFiles[i]), Is.EqualTo(File.ReadAllBytes(one.FragmentFiles[i])), Path.GetFileName(one.FragmentFiles[i]));
+            ShatterOutcome beyond = m_Harness.Run("beyond", "--threads", (most + 1).ToString());
+            Assert.That(beyond.ExitCode, Is.EqualTo(ShatterTool.ExitBadInput), beyond.ToString());
+            Assert.That(beyond.Stderr, Does.Contain("--threads"));
+        }
+
         [Test]
         public void Run_ObjWithGroups_KeepsTheGroupsAndAddsTheInterior()
         {
@@ -69,11 +91,11 @@ namespace RealtimeDestruction.Shatter.Tests
         }
 
         [Test]
-        public void Run_OffPositionsOnlyOnNoWorkers_GetsNormalsAndUvs()
+        public void Run_OffPositionsOnlyOnTheMainThread_GetsNormalsAndUvs()
         {
             string input = m_Harness.Write("cube.off", ShatterHarness.CubeOff);
             int workers = JobsUtility.JobWorkerCount;
-            ShatterOutcome run = m_Harness.Run("out", input, "--generations", "1", "--threads", "0");
+            ShatterOutcome run = m_Harness.Run("out", input, "--generations", "1", "--threads", "1");
             Assert.That(JobsUtility.JobWorkerCount, Is.EqualTo(workers), "--threads holds for the run only");
             Assert.That(run.ExitCode, Is.EqualTo(0), run.ToString());
             Assert.That(run.FragmentFiles.Length, Is.GreaterThanOrEqualTo(2));
@@ -94,7 +116,7 @@ namespace RealtimeDestruction.Shatter.Tests
                     .EnumerateArray().Select(e => e.GetString()).ToArray();
                 Assert.That(generated, Is.EqualTo(new[] { "normals", "uv" }));
                 Assert.That(summary.RootElement.GetProperty("input").GetProperty("path").GetString(), Is.EqualTo(input));
-                Assert.That(summary.RootElement.GetProperty("settings").GetProperty("threads").GetInt32(), Is.EqualTo(0));
+                Assert.That(summary.RootElement.GetProperty("settings").GetProperty("threads").GetInt32(), Is.EqualTo(1), "the main thread alone");
             }
         }
 

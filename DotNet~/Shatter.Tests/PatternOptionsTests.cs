@@ -50,8 +50,8 @@ namespace RealtimeDestruction.Shatter.Tests
         [Test]
         public void Voronoi_SameSeed_IdenticalFragments_AnyThreadCount()
         {
-            ShatterOutcome a = m_Harness.Run("a", "--pattern", "voronoi", "--pieces", "9", "--seed", "5", "--threads", "0");
-            ShatterOutcome b = m_Harness.Run("b", "--pattern", "voronoi", "--pieces", "9", "--seed", "5", "--threads", "1");
+            ShatterOutcome a = m_Harness.Run("a", "--pattern", "voronoi", "--pieces", "9", "--seed", "5", "--threads", "1");
+            ShatterOutcome b = m_Harness.Run("b", "--pattern", "voronoi", "--pieces", "9", "--seed", "5", "--threads", "2");
             Assert.That(a.ExitCode, Is.EqualTo(0), a.ToString());
             Assert.That(b.ExitCode, Is.EqualTo(0), b.ToString());
             Assert.That(b.FragmentFiles.Select(Path.GetFileName), Is.EqualTo(a.FragmentFiles.Select(Path.GetFileName)));

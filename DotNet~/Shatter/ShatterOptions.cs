@@ -28,7 +28,8 @@ namespace RealtimeDestruction.Shatter
         /// <summary>Impact direction in the input's local space (need not be unit); null = straight down (-Y).</summary>
         public float3? Direction;
         public SplitMode Split = SplitMode.FourWay;
-        /// <summary>Job worker threads; null = leave the job system's default.</summary>
+        /// <summary>Threads in total, the main thread included (job workers + 1); null = leave the job system's
+        /// default.</summary>
         public int? Threads;
         /// <summary>Output folder, created or replaced as a whole at the end of a successful run.</summary>
         public string OutputDirectory = "shatter-out";

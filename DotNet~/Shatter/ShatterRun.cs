@@ -162,7 +162,7 @@ namespace RealtimeDestruction.Shatter
                 Direction = Summary.Vector(settings.ImpactDirection),
                 // Voronoi cells always use the three-way split (VoronoiCellJob), whatever --split says.
                 Split = voronoi || settings.Cut.Split == SplitMode.ThreeWay ? "three-way" : "four-way",
-                Threads = JobsUtility.JobWorkerCount,
+                Threads = JobsUtility.JobWorkerCount + 1,
                 Density = settings.Density,
                 ImpactFocus = settings.ImpactFocus,
                 DirectionBias = settings.DirectionBias,

@@ -64,14 +64,18 @@ namespace RealtimeDestruction.Shatter
             return invoked != ExitSuccess ? invoked : exitCode;
         }
 
+        /// <summary>The most threads <c>--threads</c> accepts: the job system's most workers and the main thread.</summary>
+        public static int MaxThreads => JobsUtility.JobWorkerMaximumCount + 1;
+
         static int Execute(ShatterOptions options, TextWriter stdout, TextWriter stderr)
         {
             bool interactive = ReferenceEquals(stderr, Console.Error) && !Console.IsErrorRedirected;
             int previousWorkers = JobsUtility.JobWorkerCount;
             try
             {
+                // N threads in total: the main thread, which completes the jobs, and N - 1 workers.
                 if (options.Threads.HasValue)
-                    JobsUtility.JobWorkerCount = options.Threads.Value;
+                    JobsUtility.JobWorkerCount = options.Threads.Value - 1;
                 using (var progress = new ProgressBar(stderr, interactive))
                 {
                     ShatterReport report = ShatterRun.Execute(options, progress);
@@ -201,9 +205,10 @@ namespace RealtimeDestruction.Shatter
                 m_Split.AcceptOnlyFromAmong("four-way", "three-way");
                 m_Threads = new Option<int?>("--threads", "-t")
                 {
-                    Description = "Job worker threads (0 to " + JobsUtility.JobWorkerMaximumCount + "; default: cores - 1).",
+                    Description = "Threads in total, the main thread included (1 to " + MaxThreads + ": 1 runs every " +
+                                  "job on the main thread; default: one per core). Results are the same for any N.",
                     HelpName = "N",
-                    CustomParser = r => ParseInt(r, "--threads", 0, JobsUtility.JobWorkerMaximumCount),
+                    CustomParser = r => ParseInt(r, "--threads", 1, MaxThreads),
                 };
                 m_Out = new Option<string>("--out", "-o")
                 {

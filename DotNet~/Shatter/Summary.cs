@@ -74,7 +74,7 @@ namespace RealtimeDestruction.Shatter
         public float[] Impact { get; set; }
         public float[] Direction { get; set; }
         public string Split { get; set; }
-        /// <summary>Job worker threads used.</summary>
+        /// <summary>Threads used in total: the job workers and the main thread.</summary>
         public int Threads { get; set; }
         public float Density { get; set; }
         public float ImpactFocus { get; set; }
