@@ -102,7 +102,7 @@ namespace RealtimeDestruction.Shatter
                 using (FractureResult result = Fracture.Run(input.Mesh, settings, Allocator.Persistent))
                 {
                     double fractureMs = clock.Elapsed.TotalMilliseconds;
-                    if (result.Status != CutStatus.Cut)
+                    if (result.Status != CutStatus.Valid)
                         throw new InvalidOperationException("the fracture refused the input: " + result.Status);
                     if (result.Count == 0)
                         throw new InvalidOperationException("the fracture returned no pieces");
@@ -162,7 +162,7 @@ namespace RealtimeDestruction.Shatter
                 Direction = Summary.Vector(settings.ImpactDirection),
                 // Voronoi cells always use the three-way split (VoronoiCellJob), whatever --split says.
                 Split = voronoi || settings.Cut.Split == SplitMode.ThreeWay ? "three-way" : "four-way",
-                Threads = JobsUtility.JobWorkerCount,
+                Threads = JobsUtility.JobWorkerCount + 1,
                 Density = settings.Density,
                 ImpactFocus = settings.ImpactFocus,
                 DirectionBias = settings.DirectionBias,

@@ -2,6 +2,7 @@
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
+using static RealtimeDestruction.Core.PolygonMath;
 
 namespace RealtimeDestruction.Core
 {
@@ -15,7 +16,6 @@ namespace RealtimeDestruction.Core
     /// </summary>
     internal static unsafe class CapEdgeFlipper
     {
-        static ulong Directed(int a, int b) => ((ulong)(uint)a << 32) | (uint)b;
 
         /// <summary>Flips among triangles [<paramref name="first"/>, end) of <paramref name="triangles"/>
         /// (counter-clockwise in the frame where <paramref name="sign"/> folds the winding). The hash map only
@@ -45,19 +45,23 @@ namespace RealtimeDestruction.Core
                     Across(ref edges, t[i].z, t[i].x, i));
 
             // Entries (triangle, u, v): the directed edge u -> v of that triangle, to test.
-            stack.Clear();
+            // The stack is written through a pointer; the list is only grown (to at least twelve free slots before
+            // a flip's four pushes) and its length is not kept.
+            stack.ResizeUninitialized(9 * count + 12);
+            int* st = stack.GetUnsafePtr();
+            int capacity = stack.Length;
+            int length = 0;
             for (int i = 0; i < count; i++)
             {
-                Push(ref stack, i, t[i].x, t[i].y);
-                Push(ref stack, i, t[i].y, t[i].z);
-                Push(ref stack, i, t[i].z, t[i].x);
+                Push(st, ref length, i, t[i].x, t[i].y);
+                Push(st, ref length, i, t[i].y, t[i].z);
+                Push(st, ref length, i, t[i].z, t[i].x);
             }
             int budget = 16 * count + 64;
-            while (stack.Length >= 3 && budget-- > 0)
+            while (length >= 3 && budget-- > 0)
             {
-                int top = stack.Length - 3;
-                int t1 = stack[top], u = stack[top + 1], v = stack[top + 2];
-                stack.ResizeUninitialized(top);
+                length -= 3;
+                int t1 = st[length], u = st[length + 1], v = st[length + 2];
                 int k1 = Slot(t[t1], u, v);
                 if (k1 < 0)
                     continue; // flipped away since it was pushed
@@ -71,10 +75,10 @@ namespace RealtimeDestruction.Core
                 int x = At(t[t2], (k2 + 2) % 3);
                 if (w == x)
                     continue;
-                float2 pu = F(p, u, sign), pv = F(p, v, sign), pw = F(p, w, sign), px = F(p, x, sign);
+                float2 pu = Mirrored(p, u, sign), pv = Mirrored(p, v, sign), pw = Mirrored(p, w, sign), px = Mirrored(p, x, sign);
                 // Convex quad u, x, v, w (counter-clockwise): the new diagonal w-x must split it into two
                 // counter-clockwise triangles.
-                if (CapTriangulator.Orient(pu, px, pw) <= 0 || CapTriangulator.Orient(px, pv, pw) <= 0)
+                if (Orient(pu, px, pw) <= 0 || Orient(px, pv, pw) <= 0)
                     continue;
                 if (InCircle(pu, pv, pw, px) <= 0)
                     continue;
@@ -89,10 +93,16 @@ namespace RealtimeDestruction.Core
                     SetAcross(t, n, acrossUX, x, u, t1);
                 if (acrossVW >= 0)
                     SetAcross(t, n, acrossVW, w, v, t2);
-                Push(ref stack, t1, u, x);
-                Push(ref stack, t2, x, v);
-                Push(ref stack, t2, v, w);
-                Push(ref stack, t1, w, u);
+                if (length + 12 > capacity)
+                {
+                    stack.ResizeUninitialized(2 * capacity);
+                    st = stack.GetUnsafePtr();
+                    capacity = stack.Length;
+                }
+                Push(st, ref length, t1, u, x);
+                Push(st, ref length, t2, x, v);
+                Push(st, ref length, t2, v, w);
+                Push(st, ref length, t1, w, u);
             }
         }
 
@@ -114,11 +124,12 @@ namespace RealtimeDestruction.Core
             return other;
         }
 
-        static void Push(ref NativeList<int> stack, int triangle, int u, int v)
+        static void Push(int* stack, ref int length, int triangle, int u, int v)
         {
-            stack.Add(triangle);
-            stack.Add(u);
-            stack.Add(v);
+            stack[length] = triangle;
+            stack[length + 1] = u;
+            stack[length + 2] = v;
+            length += 3;
         }
 
         // Which edge of tri runs a -> b: 0 for (x, y), 1 for (y, z), 2 for (z, x); -1 for none.
@@ -139,21 +150,5 @@ namespace RealtimeDestruction.Core
         }
 
         static int At(int3 v, int k) => k == 0 ? v.x : k == 1 ? v.y : v.z;
-
-        static float2 F(float2* p, int i, double sign)
-        {
-            float2 q = p[i];
-            return sign < 0 ? new float2(q.x, -q.y) : q;
-        }
-
-        // Positive when d lies inside the circle through the counter-clockwise triangle (a, b, c).
-        internal static double InCircle(float2 a, float2 b, float2 c, float2 d)
-        {
-            double adx = (double)a.x - d.x, ady = (double)a.y - d.y;
-            double bdx = (double)b.x - d.x, bdy = (double)b.y - d.y;
-            double cdx = (double)c.x - d.x, cdy = (double)c.y - d.y;
-            double ad = adx * adx + ady * ady, bd = bdx * bdx + bdy * bdy, cd = cdx * cdx + cdy * cdy;
-            return adx * (bdy * cd - bd * cdy) - ady * (bdx * cd - bd * cdx) + ad * (bdx * cdy - bdy * cdx);
-        }
     }
 }
