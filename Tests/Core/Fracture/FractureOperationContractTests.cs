@@ -170,7 +170,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
                 var settings = FractureInvariantTests.SettingsFor(box, -3, 1u);
                 using (var none = new FractureResultScope(RealtimeDestruction.Core.Fracture.Run(box, settings, Allocator.Persistent)))
                 {
-                    Assert.That(none.Result.Status, Is.EqualTo(CutStatus.Cut));
+                    Assert.That(none.Result.Status, Is.EqualTo(CutStatus.Valid));
                     Assert.That(none.Result.Count, Is.EqualTo(1));
                     Assert.That(none.Result.Pieces[0].Generation, Is.EqualTo(0));
                 }
@@ -187,7 +187,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
                 settings.MaxPieces = 8;
                 using (var deep = new FractureResultScope(RealtimeDestruction.Core.Fracture.Run(box, settings, Allocator.Persistent)))
                 {
-                    Assert.That(deep.Result.Status, Is.EqualTo(CutStatus.Cut));
+                    Assert.That(deep.Result.Status, Is.EqualTo(CutStatus.Valid));
                     Assert.That(deep.Result.Count, Is.InRange(2, 8));
                     for (int i = 0; i < deep.Result.Count; i++)
                         Assert.That(deep.Result.Pieces[i].Generation, Is.InRange(1, FractureSettings.MaxGenerations));

@@ -1,5 +1,5 @@
 // MeshValidation's contract at each boundary: the first error found, and every usable mesh (empty submeshes, the
-// last index, either valid interior submesh) accepted.
+// last index, either valid interior submesh) accepted as CutStatus.Valid.
 using NUnit.Framework;
 using RealtimeDestruction.Core;
 using Unity.Collections;
@@ -29,19 +29,19 @@ namespace RealtimeDestruction.Tests.Core.Geometry
         [Test]
         public void UsableMeshes_AreAccepted()
         {
-            Assert.That(ValidateWith(m => { }), Is.EqualTo(CutStatus.Cut));
-            Assert.That(ValidateWith(m => { }, 0), Is.EqualTo(CutStatus.Cut), "an existing interior submesh");
-            Assert.That(ValidateWith(m => { }, 1), Is.EqualTo(CutStatus.Cut), "the last submesh as interior");
-            Assert.That(ValidateWith(m => m.Indices[7] = m.VertexCount - 1), Is.EqualTo(CutStatus.Cut), "the last vertex");
-            Assert.That(ValidateWith(m => m.Indices[7] = 0), Is.EqualTo(CutStatus.Cut), "the first vertex");
-            Assert.That(ValidateWith(m => m.SubMeshes.Add(new SubMeshRange(m.IndexCount, 0))), Is.EqualTo(CutStatus.Cut),
+            Assert.That(ValidateWith(m => { }), Is.EqualTo(CutStatus.Valid));
+            Assert.That(ValidateWith(m => { }, 0), Is.EqualTo(CutStatus.Valid), "an existing interior submesh");
+            Assert.That(ValidateWith(m => { }, 1), Is.EqualTo(CutStatus.Valid), "the last submesh as interior");
+            Assert.That(ValidateWith(m => m.Indices[7] = m.VertexCount - 1), Is.EqualTo(CutStatus.Valid), "the last vertex");
+            Assert.That(ValidateWith(m => m.Indices[7] = 0), Is.EqualTo(CutStatus.Valid), "the first vertex");
+            Assert.That(ValidateWith(m => m.SubMeshes.Add(new SubMeshRange(m.IndexCount, 0))), Is.EqualTo(CutStatus.Valid),
                 "an empty submesh at the end");
             Assert.That(ValidateWith(m =>
             {
                 var first = m.SubMeshes[0];
                 m.SubMeshes.Add(m.SubMeshes[1]);
                 m.SubMeshes[1] = new SubMeshRange(first.IndexCount, 0);
-            }), Is.EqualTo(CutStatus.Cut), "an empty submesh between two others");
+            }), Is.EqualTo(CutStatus.Valid), "an empty submesh between two others");
         }
 
         [Test]
