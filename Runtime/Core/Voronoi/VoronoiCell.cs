@@ -1,5 +1,6 @@
 // Cuts one Voronoi cell out of a fracture's input pieces: the bisector planes of the other sites, one after the other.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -275,11 +276,52 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            if (parts == 1)
-                output.Add(work.Current);
-            else
-                IslandSplitter.AppendCounted(work.Current, parts, ref output, ref work.Islands);
+            AppendMerged(parts, ref output, ref work);
             return capped;
+        }
+
+        /// <summary>The largest change of a part's volume, relative to it, that <see cref="AppendMerged"/> accepts
+        /// from the planar-region merge: the cells' parts together then move the total by at most half of the
+        /// 1e-6 relative the volumes must add up within.</summary>
+        public const double MergeVolumeTolerance = 5e-7;
+
+        // Appends the parts of work.Current (parts of them), each with its planar regions triangulated again from their
+        // boundaries (PlanarRegionMerger): a cell face's cap is made when its plane cuts a piece larger than the cell and
+        // split by every later plane, and gets back one triangulation of its polygon. The merge takes a region within a
+        // tolerance of planar: a cap whose section took input vertices within the cut's tolerance of its plane is not
+        // exactly planar, and its new triangulation moves the volume a little; a part whose volume moves by more than
+        // MergeVolumeTolerance of it is appended as the cuts left it.
+        static void AppendMerged(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
+        {
+            var merged = work.Merged;
+            var unmerged = work.Unmerged;
+            merged.Clear(work.Current.Layout);
+            unmerged.Clear(work.Current.Layout);
+            if (parts == 1)
+                merged.Add(work.Current);
+            else
+                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
+            for (int i = 0; i < merged.Count; i++)
+                unmerged.AddFrom(merged, i);
+            PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
+            for (int i = 0; i < merged.Count; i++)
+            {
+                double before = EntryVolume(unmerged, i), after = EntryVolume(merged, i);
+                if (math.abs(after - before) <= MergeVolumeTolerance * math.abs(before))
+                    output.AddFrom(merged, i);
+                else
+                    output.AddFrom(unmerged, i);
+            }
+            work.Merged = merged;
+            work.Unmerged = unmerged;
+        }
+
+        static unsafe double EntryVolume(in MeshBatch batch, int index)
+        {
+            MeshBatchEntry e = batch.Entries[index];
+            float3* positions = (float3*)batch.Positions.GetUnsafeReadOnlyPtr() + e.VertexStart;
+            int* indices = (int*)batch.Indices.GetUnsafeReadOnlyPtr() + e.IndexStart;
+            return MeshStats.SignedVolume(positions, e.VertexCount, indices, e.IndexCount);
         }
 
         /// <summary>Planes among the nearest remaining sites' that <see cref="NextPlane"/> weighs for a large piece.</summary>

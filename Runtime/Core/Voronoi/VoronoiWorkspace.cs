@@ -10,6 +10,7 @@ namespace RealtimeDestruction.Core
     {
         public CutScratch Cut;
         public IslandScratch Islands;
+        public PlanarMergeScratch Merge;
         /// <summary>The piece cut so far: the cell's part of one input piece after the planes cut until now.</summary>
         public MeshBuffers Current;
         public MeshBuffers Positive;
@@ -26,11 +27,15 @@ namespace RealtimeDestruction.Core
         public NativeList<int> Keep;
         /// <summary>The cell's pieces rebuilt within the budget before they replace the output.</summary>
         public MeshBatch Budgeted;
+        /// <summary>A cut piece's parts after and before the planar-region merge (<see cref="VoronoiCell"/>).</summary>
+        public MeshBatch Merged;
+        public MeshBatch Unmerged;
 
         public VoronoiWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Cut = new CutScratch(allocator);
             Islands = new IslandScratch(allocator);
+            Merge = new PlanarMergeScratch(allocator);
             Current = new MeshBuffers(layout, 64, 64, 4, allocator);
             Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
             Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
@@ -40,6 +45,8 @@ namespace RealtimeDestruction.Core
             EntryParent = new NativeList<int>(16, allocator);
             Keep = new NativeList<int>(16, allocator);
             Budgeted = new MeshBatch(layout, 64, 64, allocator);
+            Merged = new MeshBatch(layout, 64, 64, allocator);
+            Unmerged = new MeshBatch(layout, 64, 64, allocator);
         }
 
         public bool IsCreated => Current.IsCreated;
@@ -48,6 +55,7 @@ namespace RealtimeDestruction.Core
         {
             Cut.Dispose();
             Islands.Dispose();
+            Merge.Dispose();
             Current.Dispose();
             Positive.Dispose();
             Negative.Dispose();
@@ -57,6 +65,8 @@ namespace RealtimeDestruction.Core
             EntryParent.Dispose();
             Keep.Dispose();
             Budgeted.Dispose();
+            Merged.Dispose();
+            Unmerged.Dispose();
         }
     }
 }
