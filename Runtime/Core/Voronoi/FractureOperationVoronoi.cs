@@ -11,13 +11,22 @@ namespace RealtimeDestruction.Core
     {
         VoronoiWorkspace[] m_VoronoiWorkspaces = new VoronoiWorkspace[0];
         NativeList<float3> m_Sites;
+        // The tree over the cells (VoronoiTree): its nodes (first rank, end rank, parent), each rank's leaf, the cell
+        // of each rank and each node's box, and the tree job's scratch.
+        NativeList<int3> m_TreeNodes;
+        NativeList<int> m_LeafOf;
+        NativeList<int> m_CellOfRank;
+        NativeList<Aabb> m_TreeBoxes;
+        VoronoiTreeScratch m_TreeScratch;
 
         /// <summary>
         /// A <see cref="FracturePattern.Voronoi"/> fracture: the <see cref="FractureRootJob"/> (checks the input, writes
         /// its connected parts into slot 0) and beside it the <see cref="InputClosedJob"/>; then a
-        /// <see cref="VoronoiSitesJob"/>; then one <see cref="VoronoiCellJob"/> per requested cell, cell c into slot
-        /// 1 + c, all after the sites and the closedness check and in parallel, except that cells sharing one of the
-        /// workspaces (one per worker thread plus the main thread) run one after the other; then per cell the mass job,
+        /// <see cref="VoronoiSitesJob"/> and the <see cref="VoronoiTreeJob"/> (ranks the cells, bounds the tree's
+        /// nodes); then one <see cref="VoronoiNodeJob"/> per node of the tree but its root (node n into slot 1 + cells
+        /// + n - 1, after its parent's) and one <see cref="VoronoiCellJob"/> per requested cell, the cell of rank r into
+        /// slot 1 + r, after its leaf's node job, all in parallel as their parents allow, except that jobs sharing one of
+        /// the workspaces (one per worker thread plus the main thread) run one after the other; then per cell the mass job,
         /// the reserve job and per cell the gather job, as for the planes. Every cell job starts as soon as the sites
         /// are drawn and the input checked, so every worker is busy from the first cell; each writes only its own slot,
         /// so the pieces do not depend on the workers.
@@ -31,10 +40,13 @@ namespace RealtimeDestruction.Core
             int chains = schedule ? math.clamp(JobsUtility.JobWorkerCount + 1, 1, cells) : 1;
             m_Layout = input.Layout;
             PrepareVoronoi(cells, chains);
+            int nodes = m_TreeNodes.Length;
+            int jobs = cells + nodes;
 
-            for (int i = 0; i <= cells; i++)
+            for (int i = 0; i < jobs; i++)
                 m_Handles[i] = default;
-            JobHandle closedHandle = default, sitesHandle = default, allMass = default, reserved = default, gathered = default;
+            JobHandle closedHandle = default, sitesHandle = default, treeHandle = default, allMass = default,
+                reserved = default, gathered = default;
             try
             {
                 var root = new FractureRootJob
@@ -53,38 +65,82 @@ namespace RealtimeDestruction.Core
                 closedHandle = Go(closed, dependsOn, schedule);
                 var sites = new VoronoiSitesJob { RootPieces = m_Slots[0].Pieces, Settings = clamped, Sites = m_Sites };
                 sitesHandle = Go(sites, m_Handles[0], schedule);
-
-                // The cells read whether the input is closed (a closed input's cut that cannot close its section is put
-                // off), so they wait for the closedness check as well as the sites.
-                JobHandle cellsAfter = Both(sitesHandle, closedHandle, schedule);
-                int interior = input.SubMeshes.Length;
-                for (int c = 0; c < cells; c++)
+                var tree = new VoronoiTreeJob
                 {
-                    var job = new VoronoiCellJob
+                    RootPieces = m_Slots[0].Pieces,
+                    Sites = m_Sites,
+                    Nodes = m_TreeNodes,
+                    CellOfRank = m_CellOfRank,
+                    Boxes = m_TreeBoxes,
+                    Scratch = m_TreeScratch,
+                };
+                treeHandle = Go(tree, sitesHandle, schedule);
+
+                // The nodes and cells read whether the input is closed (a closed input's cut that cannot close its
+                // section is put off, or skipped by a node), so they wait for the closedness check as well as the tree.
+                // Job k of the chain order (the nodes breadth first, then the cells by rank; a parent always before its
+                // children) runs on workspace k % chains after job k - chains.
+                JobHandle after = Both(treeHandle, closedHandle, schedule);
+                int interior = input.SubMeshes.Length;
+                for (int k = 0; k < jobs - 1; k++)
+                {
+                    int node = k + 1;
+                    bool isNode = node < nodes;
+                    int parentSlot = isNode ? NodeSlot(m_TreeNodes[node].z, cells) : NodeSlot(m_LeafOf[k - (nodes - 1)], cells);
+                    int parentHandle = isNode ? ParentHandle(m_TreeNodes[node].z, cells) : ParentHandle(m_LeafOf[k - (nodes - 1)], cells);
+                    JobHandle dependsOnJobs = parentHandle >= 0 ? Both(after, m_Handles[parentHandle], schedule) : after;
+                    int previous = k - chains;
+                    if (previous >= 0)
+                        dependsOnJobs = Both(dependsOnJobs, m_Handles[JobHandleIndex(previous, nodes, cells)], schedule);
+                    int handle = JobHandleIndex(k, nodes, cells);
+                    if (isNode)
                     {
-                        Parent = m_Slots[0].Meshes,
-                        ParentPieces = m_Slots[0].Pieces,
-                        Sites = m_Sites,
-                        InputClosed = m_InputClosed,
-                        Cell = c,
-                        InteriorSubMesh = interior,
-                        Settings = clamped,
-                        Output = m_Slots[1 + c].Meshes,
-                        OutputPieces = m_Slots[1 + c].Pieces,
-                        Work = m_VoronoiWorkspaces[c % chains],
-                        Notes = m_Slots[1 + c].Notes,
-                    };
-                    JobHandle after = c >= chains ? Both(cellsAfter, m_Handles[1 + c - chains], schedule) : cellsAfter;
-                    m_Handles[1 + c] = Go(job, after, schedule);
+                        int slot = NodeSlot(node, cells);
+                        var job = new VoronoiNodeJob
+                        {
+                            Parent = m_Slots[parentSlot].Meshes,
+                            ParentPieces = m_Slots[parentSlot].Pieces,
+                            Boxes = m_TreeBoxes,
+                            InputClosed = m_InputClosed,
+                            Node = node,
+                            InteriorSubMesh = interior,
+                            Settings = clamped,
+                            Output = m_Slots[slot].Meshes,
+                            OutputPieces = m_Slots[slot].Pieces,
+                            Work = m_VoronoiWorkspaces[k % chains],
+                        };
+                        m_Handles[handle] = Go(job, dependsOnJobs, schedule);
+                    }
+                    else
+                    {
+                        int rank = k - (nodes - 1);
+                        var job = new VoronoiCellJob
+                        {
+                            Parent = m_Slots[parentSlot].Meshes,
+                            ParentPieces = m_Slots[parentSlot].Pieces,
+                            Sites = m_Sites,
+                            InputClosed = m_InputClosed,
+                            CellOfRank = m_CellOfRank,
+                            Rank = rank,
+                            InteriorSubMesh = interior,
+                            Settings = clamped,
+                            Output = m_Slots[1 + rank].Meshes,
+                            OutputPieces = m_Slots[1 + rank].Pieces,
+                            Work = m_VoronoiWorkspaces[k % chains],
+                            Notes = m_Slots[1 + rank].Notes,
+                        };
+                        m_Handles[handle] = Go(job, dependsOnJobs, schedule);
+                    }
                 }
                 ScheduleResult(1, cells, clamped.Density, closedHandle, schedule, ref allMass, ref reserved, ref gathered);
             }
             catch
             {
-                for (int i = 0; i <= cells; i++)
+                for (int i = 0; i < jobs; i++)
                     m_Handles[i].Complete();
                 closedHandle.Complete();
                 sitesHandle.Complete();
+                treeHandle.Complete();
                 allMass.Complete();
                 reserved.Complete();
                 gathered.Complete();
@@ -100,9 +156,29 @@ namespace RealtimeDestruction.Core
                 JobHandle.ScheduleBatchedJobs();
         }
 
+        // Slots and handles: 0 the root, 1 + r the cell of rank r, 1 + cells + n - 1 node n >= 1 of the tree (node 0
+        // is the root slot).
+        static int NodeSlot(int node, int cells) => node == 0 ? 0 : cells + node;
+
+        // The handle index of a node's job, -1 for node 0 (the root job's handle is index 0, which the tree job's
+        // dependency already covers).
+        static int ParentHandle(int node, int cells) => node == 0 ? -1 : cells + node;
+
+        // The handle index of job k of the chain order: the nodes 1 to nodes - 1, then the cells by rank.
+        static int JobHandleIndex(int k, int nodes, int cells) => k < nodes - 1 ? cells + k + 1 : 1 + k - (nodes - 1);
+
         void PrepareVoronoi(int cells, int chains)
         {
-            EnsureSlots(1 + cells);
+            if (!m_TreeNodes.IsCreated)
+            {
+                m_TreeNodes = new NativeList<int3>(2 * FractureSettings.MaxCells, k_Allocator);
+                m_LeafOf = new NativeList<int>(FractureSettings.MaxCells, k_Allocator);
+                m_CellOfRank = new NativeList<int>(FractureSettings.MaxCells, k_Allocator);
+                m_TreeBoxes = new NativeList<Aabb>(2 * FractureSettings.MaxCells, k_Allocator);
+                m_TreeScratch = new VoronoiTreeScratch(k_Allocator);
+            }
+            VoronoiTree.Layout(cells, ref m_TreeNodes, ref m_LeafOf);
+            EnsureSlots(cells + m_TreeNodes.Length);
             if (m_VoronoiWorkspaces.Length < chains)
             {
                 var grown = new VoronoiWorkspace[chains];
@@ -121,6 +197,11 @@ namespace RealtimeDestruction.Core
             for (int i = 0; i < m_VoronoiWorkspaces.Length; i++)
                 m_VoronoiWorkspaces[i].Dispose();
             if (m_Sites.IsCreated) m_Sites.Dispose();
+            if (m_TreeNodes.IsCreated) m_TreeNodes.Dispose();
+            if (m_LeafOf.IsCreated) m_LeafOf.Dispose();
+            if (m_CellOfRank.IsCreated) m_CellOfRank.Dispose();
+            if (m_TreeBoxes.IsCreated) m_TreeBoxes.Dispose();
+            if (m_TreeScratch.IsCreated) m_TreeScratch.Dispose();
         }
     }
 }

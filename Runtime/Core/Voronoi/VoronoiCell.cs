@@ -191,6 +191,8 @@ namespace RealtimeDestruction.Core
             int nearest = 0;
             bool weigh = true;
             bool deferred = false;
+            // How much the planar-region merges have moved the piece's volume so far (see MergeVolumeTolerance).
+            double merged = 0;
             while (true)
             {
                 while (nearest < work.Order.Length && !IsPending(work.Done[nearest]))
@@ -262,6 +264,7 @@ namespace RealtimeDestruction.Core
                 }
                 inPlace = false;
                 weigh = true;
+                MergeCurrent(ref merged, ref work);
                 source = MeshSource.From(work.Current);
                 bounds = BoundsOf(work.Current);
                 if (work.Current.IndexCount == 0)
@@ -276,44 +279,39 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            AppendMerged(parts, ref output, ref work);
+            if (parts == 1)
+                output.Add(work.Current);
+            else
+                IslandSplitter.AppendCounted(work.Current, parts, ref output, ref work.Islands);
             return capped;
         }
 
-        /// <summary>The largest change of a part's volume, relative to it, that <see cref="AppendMerged"/> accepts
-        /// from the planar-region merge: the cells' parts together then move the total by at most half of the
-        /// 1e-6 relative the volumes must add up within.</summary>
+        /// <summary>How much the planar-region merges of a piece may move its volume together, relative to its volume
+        /// after the last of them (<see cref="MergeCurrent"/>): the cells' pieces together then move the total by
+        /// about half of the 1e-6 relative the volumes must add up within, at most.</summary>
         public const double MergeVolumeTolerance = 5e-7;
 
-        // Appends the parts of work.Current (parts of them), each with its planar regions triangulated again from their
-        // boundaries (PlanarRegionMerger): a cell face's cap is made when its plane cuts a piece larger than the cell and
-        // split by every later plane, and gets back one triangulation of its polygon. The merge takes a region within a
-        // tolerance of planar: a cap whose section took input vertices within the cut's tolerance of its plane is not
-        // exactly planar, and its new triangulation moves the volume a little; a part whose volume moves by more than
-        // MergeVolumeTolerance of it is appended as the cuts left it.
-        static void AppendMerged(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
+        // A cut splits every cap triangle it crosses (three ways), and a cap made when its plane cut a piece larger
+        // than the cell is crossed by most later planes: after each cut the kept piece's planar regions get their
+        // polygons back (PlanarRegionMerger), so the next cut reads and splits fewer triangles and each cell face ends
+        // with about one triangulation of its polygon. The merge takes a region within a tolerance of planar: a cap
+        // whose section took input vertices within the cut's tolerance of its plane is not exactly planar, and its new
+        // triangulation moves the volume a little. A merge is taken only when the piece's merges, this one included,
+        // move its volume by at most MergeVolumeTolerance of the merged volume (moved: their sum so far).
+        static void MergeCurrent(ref double moved, ref VoronoiWorkspace work)
         {
             var merged = work.Merged;
-            var unmerged = work.Unmerged;
             merged.Clear(work.Current.Layout);
-            unmerged.Clear(work.Current.Layout);
-            if (parts == 1)
-                merged.Add(work.Current);
-            else
-                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
-            for (int i = 0; i < merged.Count; i++)
-                unmerged.AddFrom(merged, i);
+            merged.Add(work.Current);
             PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
-            for (int i = 0; i < merged.Count; i++)
+            double before = MeshStats.SignedVolume(work.Current), after = EntryVolume(merged, 0);
+            double change = math.abs(after - before);
+            if (moved + change <= MergeVolumeTolerance * math.abs(after))
             {
-                double before = EntryVolume(unmerged, i), after = EntryVolume(merged, i);
-                if (math.abs(after - before) <= MergeVolumeTolerance * math.abs(before))
-                    output.AddFrom(merged, i);
-                else
-                    output.AddFrom(unmerged, i);
+                merged.CopyTo(0, ref work.Current);
+                moved += change;
             }
             work.Merged = merged;
-            work.Unmerged = unmerged;
         }
 
         static unsafe double EntryVolume(in MeshBatch batch, int index)

@@ -7,7 +7,8 @@ using Unity.Mathematics;
 namespace RealtimeDestruction.Core
 {
     /// <summary>
-    /// Cuts cell <see cref="Cell"/> out of the root slot's pieces (<see cref="VoronoiCell.Cut"/>) into
+    /// Cuts the cell of rank <see cref="Rank"/> (<see cref="VoronoiTree"/>) out of its leaf's pieces, the input's
+    /// pieces cropped near it (the root slot's when the tree is one node), with <see cref="VoronoiCell.Cut"/> into
     /// <see cref="Output"/>, with the cell's share of <see cref="FractureSettings.MaxPieces"/>: the budget divided by the
     /// number of sites, the remainder to the first cells. A cell index at or beyond the number of sites (sites merged)
     /// leaves its slot empty. The cell jobs of one fracture read the root slot and the sites concurrently, read-only;
@@ -23,7 +24,9 @@ namespace RealtimeDestruction.Core
         [ReadOnly] public NativeList<float3> Sites;
         /// <summary>[0]: 1 when the input is closed and consistently oriented (<see cref="InputClosedJob"/>).</summary>
         [ReadOnly] public NativeArray<int> InputClosed;
-        public int Cell;
+        /// <summary>The cell of each rank (<see cref="VoronoiTreeJob"/>).</summary>
+        [ReadOnly] public NativeList<int> CellOfRank;
+        public int Rank;
         public int InteriorSubMesh;
         public FractureSettings Settings;
 
@@ -37,11 +40,12 @@ namespace RealtimeDestruction.Core
         public void Execute()
         {
             int sites = Sites.Length;
+            int cell = Rank < CellOfRank.Length ? CellOfRank[Rank] : Rank;
             int budget = 1;
             if (sites > 0)
             {
                 int total = math.max(Settings.MaxPieces, sites);
-                budget = total / sites + (Cell < total % sites ? 1 : 0);
+                budget = total / sites + (cell < total % sites ? 1 : 0);
             }
             var options = Settings.Cut;
             options.InteriorSubMesh = InteriorSubMesh;
@@ -49,7 +53,7 @@ namespace RealtimeDestruction.Core
             // extra midpoint splits multiply there (3.3 times the triangles of the three-way split for an
             // icosphere of 5,120 triangles into 64 cells), so cells always take the three-way split.
             options.Split = SplitMode.ThreeWay;
-            Notes[0] = (int)VoronoiCell.Cut(Parent, ParentPieces, Sites, Cell, budget, InputClosed[0] != 0, options,
+            Notes[0] = (int)VoronoiCell.Cut(Parent, ParentPieces, Sites, cell, budget, InputClosed[0] != 0, options,
                 ref Output, ref OutputPieces, ref Work);
         }
     }

@@ -27,9 +27,9 @@ namespace RealtimeDestruction.Core
         public NativeList<int> Keep;
         /// <summary>The cell's pieces rebuilt within the budget before they replace the output.</summary>
         public MeshBatch Budgeted;
-        /// <summary>A cut piece's parts after and before the planar-region merge (<see cref="VoronoiCell"/>).</summary>
+        /// <summary>The piece cut so far with its planar regions merged (<see cref="VoronoiCell"/>), before it replaces
+        /// <see cref="Current"/>.</summary>
         public MeshBatch Merged;
-        public MeshBatch Unmerged;
 
         public VoronoiWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
@@ -46,7 +46,6 @@ namespace RealtimeDestruction.Core
             Keep = new NativeList<int>(16, allocator);
             Budgeted = new MeshBatch(layout, 64, 64, allocator);
             Merged = new MeshBatch(layout, 64, 64, allocator);
-            Unmerged = new MeshBatch(layout, 64, 64, allocator);
         }
 
         public bool IsCreated => Current.IsCreated;
@@ -66,7 +65,6 @@ namespace RealtimeDestruction.Core
             Keep.Dispose();
             Budgeted.Dispose();
             Merged.Dispose();
-            Unmerged.Dispose();
         }
     }
 }
