@@ -191,8 +191,6 @@ namespace RealtimeDestruction.Core
             int nearest = 0;
             bool weigh = true;
             bool deferred = false;
-            // How much the planar-region merges have moved the piece's volume so far (see MergeVolumeTolerance).
-            double merged = 0;
             while (true)
             {
                 while (nearest < work.Order.Length && !IsPending(work.Done[nearest]))
@@ -264,7 +262,6 @@ namespace RealtimeDestruction.Core
                 }
                 inPlace = false;
                 weigh = true;
-                MergeCurrent(ref merged, ref work);
                 source = MeshSource.From(work.Current);
                 bounds = BoundsOf(work.Current);
                 if (work.Current.IndexCount == 0)
@@ -279,39 +276,49 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            if (parts == 1)
-                output.Add(work.Current);
-            else
-                IslandSplitter.AppendCounted(work.Current, parts, ref output, ref work.Islands);
+            AppendParts(parts, ref output, ref work);
             return capped;
         }
 
-        /// <summary>How much the planar-region merges of a piece may move its volume together, relative to its volume
-        /// after the last of them (<see cref="MergeCurrent"/>): the cells' pieces together then move the total by
-        /// about half of the 1e-6 relative the volumes must add up within, at most.</summary>
+        /// <summary>How much the planar-region merge of a finished part may move its volume, relative to it
+        /// (<see cref="AppendParts"/>): the cells' parts together then move the total by at most half of the 1e-6
+        /// relative the volumes must add up within.</summary>
         public const double MergeVolumeTolerance = 5e-7;
 
-        // A cut splits every cap triangle it crosses (three ways), and a cap made when its plane cut a piece larger
-        // than the cell is crossed by most later planes: after each cut the kept piece's planar regions get their
-        // polygons back (PlanarRegionMerger), so the next cut reads and splits fewer triangles and each cell face ends
-        // with about one triangulation of its polygon. The merge takes a region within a tolerance of planar: a cap
-        // whose section took input vertices within the cut's tolerance of its plane is not exactly planar, and its new
-        // triangulation moves the volume a little. A merge is taken only when the piece's merges, this one included,
-        // move its volume by at most MergeVolumeTolerance of the merged volume (moved: their sum so far).
-        static void MergeCurrent(ref double moved, ref VoronoiWorkspace work)
+        // Appends the parts of work.Current (parts of them), each with its planar regions triangulated again from their
+        // boundaries (PlanarRegionMerger): a cell face's cap is made when its plane cuts a piece larger than the cell
+        // and split by every later plane that crosses it; once no plane cuts the part again, the face gets back one
+        // triangulation of its polygon. The merge takes a region within a tolerance of planar: a cap whose section took
+        // input vertices within the cut's tolerance of its plane is not exactly planar, and its new triangulation moves
+        // the volume a little; a part whose volume moves by more than MergeVolumeTolerance of it is appended as
+        // the cuts left it. (Merging after every cut, as the plane fracture does, would let the next cuts read fewer
+        // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
+        // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.)
+        static void AppendParts(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             var merged = work.Merged;
+            var unmerged = work.Unmerged;
             merged.Clear(work.Current.Layout);
-            merged.Add(work.Current);
+            unmerged.Clear(work.Current.Layout);
+            if (parts == 1)
+                merged.Add(work.Current);
+            else
+                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
+            for (int i = 0; i < merged.Count; i++)
+                unmerged.AddFrom(merged, i);
             PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
-            double before = MeshStats.SignedVolume(work.Current), after = EntryVolume(merged, 0);
-            double change = math.abs(after - before);
-            if (moved + change <= MergeVolumeTolerance * math.abs(after))
+            for (int i = 0; i < merged.Count; i++)
             {
-                merged.CopyTo(0, ref work.Current);
-                moved += change;
+                double before = EntryVolume(unmerged, i), after = EntryVolume(merged, i);
+                if (math.abs(after - before) <= MergeVolumeTolerance * math.abs(before))
+                    merged.CopyTo(i, ref work.Positive);
+                else
+                    unmerged.CopyTo(i, ref work.Positive);
+                VoronoiSnap.Snap(ref work.Positive, ref work.Snap);
+                output.Add(work.Positive);
             }
             work.Merged = merged;
+            work.Unmerged = unmerged;
         }
 
         static unsafe double EntryVolume(in MeshBatch batch, int index)

@@ -11,6 +11,7 @@ namespace RealtimeDestruction.Core
         public CutScratch Cut;
         public IslandScratch Islands;
         public PlanarMergeScratch Merge;
+        public VoronoiSnapScratch Snap;
         /// <summary>The piece cut so far: the cell's part of one input piece after the planes cut until now.</summary>
         public MeshBuffers Current;
         public MeshBuffers Positive;
@@ -27,15 +28,17 @@ namespace RealtimeDestruction.Core
         public NativeList<int> Keep;
         /// <summary>The cell's pieces rebuilt within the budget before they replace the output.</summary>
         public MeshBatch Budgeted;
-        /// <summary>The piece cut so far with its planar regions merged (<see cref="VoronoiCell"/>), before it replaces
-        /// <see cref="Current"/>.</summary>
+        /// <summary>The piece cut so far, or its parts, with their planar regions merged (<see cref="VoronoiCell"/>),
+        /// and the parts as they were before, while the merge is checked.</summary>
         public MeshBatch Merged;
+        public MeshBatch Unmerged;
 
         public VoronoiWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Cut = new CutScratch(allocator);
             Islands = new IslandScratch(allocator);
             Merge = new PlanarMergeScratch(allocator);
+            Snap = new VoronoiSnapScratch(allocator);
             Current = new MeshBuffers(layout, 64, 64, 4, allocator);
             Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
             Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
@@ -46,6 +49,7 @@ namespace RealtimeDestruction.Core
             Keep = new NativeList<int>(16, allocator);
             Budgeted = new MeshBatch(layout, 64, 64, allocator);
             Merged = new MeshBatch(layout, 64, 64, allocator);
+            Unmerged = new MeshBatch(layout, 64, 64, allocator);
         }
 
         public bool IsCreated => Current.IsCreated;
@@ -55,6 +59,7 @@ namespace RealtimeDestruction.Core
             Cut.Dispose();
             Islands.Dispose();
             Merge.Dispose();
+            Snap.Dispose();
             Current.Dispose();
             Positive.Dispose();
             Negative.Dispose();
@@ -65,6 +70,7 @@ namespace RealtimeDestruction.Core
             Keep.Dispose();
             Budgeted.Dispose();
             Merged.Dispose();
+            Unmerged.Dispose();
         }
     }
 }
