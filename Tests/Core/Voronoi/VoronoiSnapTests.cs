@@ -8,6 +8,7 @@ using Unity.Mathematics;
 
 namespace RealtimeDestruction.Tests.Core.Voronoi
 {
+    [Timeout(120000)]
     public class VoronoiSnapTests
     {
         /// <summary>How many pairs of vertices of <paramref name="mesh"/> lie within <paramref name="weld"/> of each
