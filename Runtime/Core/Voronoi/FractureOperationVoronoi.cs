@@ -39,7 +39,7 @@ namespace RealtimeDestruction.Core
             int cells = clamped.CellCount;
             int chains = schedule ? math.clamp(JobsUtility.JobWorkerCount + 1, 1, cells) : 1;
             m_Layout = input.Layout;
-            PrepareVoronoi(cells, chains);
+            PrepareVoronoi(cells, input.IndexCount / 3, chains);
             int nodes = m_TreeNodes.Length;
             int jobs = cells + nodes;
 
@@ -167,7 +167,7 @@ namespace RealtimeDestruction.Core
         // The handle index of job k of the chain order: the nodes 1 to nodes - 1, then the cells by rank.
         static int JobHandleIndex(int k, int nodes, int cells) => k < nodes - 1 ? cells + k + 1 : 1 + k - (nodes - 1);
 
-        void PrepareVoronoi(int cells, int chains)
+        void PrepareVoronoi(int cells, int triangles, int chains)
         {
             if (!m_TreeNodes.IsCreated)
             {
@@ -177,7 +177,7 @@ namespace RealtimeDestruction.Core
                 m_TreeBoxes = new NativeList<Aabb>(2 * FractureSettings.MaxCells, k_Allocator);
                 m_TreeScratch = new VoronoiTreeScratch(k_Allocator);
             }
-            VoronoiTree.Layout(cells, ref m_TreeNodes, ref m_LeafOf);
+            VoronoiTree.Layout(cells, triangles, ref m_TreeNodes, ref m_LeafOf);
             EnsureSlots(cells + m_TreeNodes.Length);
             if (m_VoronoiWorkspaces.Length < chains)
             {

@@ -15,7 +15,8 @@ namespace RealtimeDestruction.Core
     /// vertices of the piece, and any two vertices of different groups were farther apart than the weld, so afterwards
     /// no two distinct positions are closer than <see cref="Weld"/>. A triangle two of whose corners now share a
     /// position is dropped (it had no area beyond the weld), and so is every pair of triangles on the same three
-    /// positions with opposite windings (a sliver folded flat: they bound no volume), so every edge stays matched.
+    /// positions with opposite windings (a sliver folded flat: they bound no volume), so every edge stays matched; the
+    /// vertices no triangle uses any more go.
     /// Attributes are kept as they were (a move of at most a few <see cref="Weld"/>). Deterministic.
     /// </summary>
     internal static class VoronoiSnap
@@ -177,7 +178,44 @@ namespace RealtimeDestruction.Core
                 }
                 mesh.SubMeshes[sm] = new SubMeshRange(start, write - start);
             }
+            if (write == mesh.Indices.Length)
+                return;
             mesh.Indices.ResizeUninitialized(write);
+            DropUnused(ref mesh, ref s);
+        }
+
+        // Drops the vertices no triangle uses any more (a dropped triangle's own cap vertices), keeping the others in
+        // order.
+        static void DropUnused(ref MeshBuffers mesh, ref VoronoiSnapScratch s)
+        {
+            int n = mesh.Positions.Length;
+            s.GroupOf.Clear();
+            s.GroupOf.Resize(n, NativeArrayOptions.ClearMemory);
+            for (int i = 0; i < mesh.Indices.Length; i++)
+                s.GroupOf[mesh.Indices[i]] = 1;
+            int stride = mesh.Layout.Stride, kept = 0;
+            for (int v = 0; v < n; v++)
+            {
+                if (s.GroupOf[v] == 0)
+                {
+                    s.GroupOf[v] = -1;
+                    continue;
+                }
+                s.GroupOf[v] = kept;
+                if (kept != v)
+                {
+                    mesh.Positions[kept] = mesh.Positions[v];
+                    for (int a = 0; a < stride; a++)
+                        mesh.Attributes[kept * stride + a] = mesh.Attributes[v * stride + a];
+                }
+                kept++;
+            }
+            if (kept == n)
+                return;
+            mesh.Positions.ResizeUninitialized(kept);
+            mesh.Attributes.ResizeUninitialized(kept * stride);
+            for (int i = 0; i < mesh.Indices.Length; i++)
+                mesh.Indices[i] = s.GroupOf[mesh.Indices[i]];
         }
 
         struct FaceOrder : System.Collections.Generic.IComparer<int4>

@@ -12,7 +12,8 @@ namespace RealtimeDestruction.Core
         public NativeList<ulong> Keys;
         /// <summary>Union-find over the sorted order.</summary>
         public NativeList<int> Parent;
-        /// <summary>Per vertex: its new position, and its group (the root's place in the sorted order).</summary>
+        /// <summary>Per vertex: its new position, and its group (the root's place in the sorted order), then its new
+        /// index once unused vertices go (-1 for those).</summary>
         public NativeList<float3> Snapped;
         public NativeList<int> GroupOf;
         /// <summary>Per triangle: 1 when it is dropped; and its groups in canonical rotation with (index, winding).</summary>

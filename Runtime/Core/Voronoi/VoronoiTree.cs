@@ -6,9 +6,9 @@ namespace RealtimeDestruction.Core
 {
     /// <summary>
     /// A balanced binary tree over a Voronoi fracture's cells, so that no cell cuts the whole input. Node 0 is every
-    /// cell (the root slot, the input's pieces); a node of more than <see cref="LeafCells"/> cells has two children,
-    /// the lower and the upper half of its range of ranks. The shape depends only on the number of cells
-    /// (<see cref="Layout"/>), so the job graph is built before the sites are drawn; which cell has which rank, and
+    /// cell (the root slot, the input's pieces); a node of more than <see cref="LeafSize"/> cells has two children,
+    /// the lower and the upper half of its range of ranks. The shape depends only on the numbers of cells and of
+    /// input triangles (<see cref="Layout"/>), so the job graph is built before the sites are drawn; which cell has which rank, and
     /// each node's box, come from the sites (<see cref="Build"/>): a node sorts its cells by their sites along the
     /// longest axis of their spread and gives each child half of them, and a node's box is the bounds of its cells
     /// (each cell's convex polytope, the input's bounds clipped by its bisector planes, <see cref="CellBounds"/>)
@@ -19,17 +19,34 @@ namespace RealtimeDestruction.Core
     /// </summary>
     internal static class VoronoiTree
     {
-        /// <summary>A node of at most this many cells is a leaf: its cells are cut out of its pieces.</summary>
+        /// <summary>The fewest cells of a leaf (a node whose cells are cut out of its pieces).</summary>
         public const int LeafCells = 2;
+        /// <summary>About how many of the input's triangles a leaf's share holds at least (<see cref="LeafSize"/>): a
+        /// crop reads and writes its parent's pieces and caps its sections, which pays only while the pieces are
+        /// large (the bunny, 69,451 triangles into 64 cells: leaves of 2 cells, 25% less time than no crop; icosphere-5,
+        /// 20,480 triangles, in leaves of 2: 20% more).</summary>
+        public const int LeafTriangles = 2048;
+
+        /// <summary>The most cells of a leaf for <paramref name="cells"/> cells of an input of
+        /// <paramref name="triangles"/> triangles: at least <see cref="LeafCells"/>, and enough that a leaf's share
+        /// of the triangles is about <see cref="LeafTriangles"/>.</summary>
+        public static int LeafSize(int cells, int triangles)
+        {
+            long wanted = ((long)math.max(0, cells) * LeafTriangles + math.max(1, triangles) - 1) / math.max(1, triangles);
+            return (int)math.max(LeafCells, math.min(wanted, int.MaxValue));
+        }
         /// <summary>How far a node's box reaches beyond its cells, as a fraction of the input's diagonal: far more than
         /// the plane cut's tolerance and nudges, so no cell's surface is touched by a box cut.</summary>
         public const float MarginFraction = 1e-3f;
 
-        /// <summary>Fills <paramref name="nodes"/> with the tree for <paramref name="cells"/> cells, breadth first: per
-        /// node its first rank, the rank after its last and its parent (-1 for node 0); a node's children come after
-        /// it. Fills <paramref name="leafOf"/> with the leaf (the deepest node) of each rank.</summary>
-        public static void Layout(int cells, ref NativeList<int3> nodes, ref NativeList<int> leafOf)
+        /// <summary>Fills <paramref name="nodes"/> with the tree for <paramref name="cells"/> cells of an input of
+        /// <paramref name="triangles"/> triangles, breadth first: per node its first rank, the rank after its last and
+        /// its parent (-1 for node 0); a node's children come after it; a node of more than
+        /// <see cref="LeafSize"/> cells has two. Fills <paramref name="leafOf"/> with the leaf (the deepest node) of
+        /// each rank.</summary>
+        public static void Layout(int cells, int triangles, ref NativeList<int3> nodes, ref NativeList<int> leafOf)
         {
+            int leafSize = LeafSize(cells, triangles);
             nodes.Clear();
             leafOf.Clear();
             leafOf.Resize(math.max(0, cells), NativeArrayOptions.ClearMemory);
@@ -37,7 +54,7 @@ namespace RealtimeDestruction.Core
             for (int n = 0; n < nodes.Length; n++)
             {
                 int3 node = nodes[n];
-                if (node.y - node.x > LeafCells)
+                if (node.y - node.x > leafSize)
                 {
                     int mid = (node.x + node.y) / 2;
                     nodes.Add(new int3(node.x, mid, n));
@@ -71,7 +88,7 @@ namespace RealtimeDestruction.Core
             for (int n = 0; n < nodes.Length; n++)
             {
                 int3 node = nodes[n];
-                if (node.y - node.x > LeafCells)
+                if (HasChildren(nodes, n))
                     SortAlongSpread(sites, node.x, node.y, ref cellOfRank);
                 var box = Aabb.Empty;
                 for (int r = node.x; r < node.y; r++)
@@ -84,6 +101,15 @@ namespace RealtimeDestruction.Core
                     box = new Aabb(box.Min - margin, box.Max + margin);
                 boxes.Add(box);
             }
+        }
+
+        // Breadth first, the children of node n come after every node of a lower parent and before any of a higher one.
+        static bool HasChildren(in NativeList<int3> nodes, int n)
+        {
+            for (int k = n + 1; k < nodes.Length && nodes[k].z <= n; k++)
+                if (nodes[k].z == n)
+                    return true;
+            return false;
         }
 
         // Sorts ranks [lo, hi) by their sites' coordinate along the longest axis of those sites' bounds (ties, and

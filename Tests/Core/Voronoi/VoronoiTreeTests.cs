@@ -11,27 +11,30 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         static readonly Aabb s_Box = new Aabb(new float3(-1f, -0.5f, -2f), new float3(1f, 0.5f, 2f));
 
         [Test]
-        public void Layout_ChildrenSplitTheirParent_EveryRankInOneLeaf([Values(1, 2, 3, 7, 64, 100, 256)] int cells)
+        public void Layout_ChildrenSplitTheirParent_EveryRankInOneLeaf([Values(1, 2, 3, 7, 64, 100, 256)] int cells,
+            [Values(1000, 100000)] int triangles)
         {
+            int leafSize = VoronoiTree.LeafSize(cells, triangles);
+            Assert.That(leafSize, Is.GreaterThanOrEqualTo(VoronoiTree.LeafCells));
             var nodes = new NativeList<int3>(8, Allocator.Persistent);
             var leafOf = new NativeList<int>(8, Allocator.Persistent);
             try
             {
-                VoronoiTree.Layout(cells, ref nodes, ref leafOf);
+                VoronoiTree.Layout(cells, triangles, ref nodes, ref leafOf);
                 Assert.That(nodes[0], Is.EqualTo(new int3(0, cells, -1)));
                 Assert.That(leafOf.Length, Is.EqualTo(cells));
                 for (int n = 1; n < nodes.Length; n++)
                 {
                     int3 node = nodes[n], parent = nodes[node.z];
                     Assert.That(node.z, Is.LessThan(n), "a parent comes before its children");
-                    Assert.That(parent.y - parent.x, Is.GreaterThan(VoronoiTree.LeafCells), "only a node above the leaf size splits");
+                    Assert.That(parent.y - parent.x, Is.GreaterThan(leafSize), "only a node above the leaf size splits");
                     Assert.That(node.x >= parent.x && node.y <= parent.y && node.y > node.x, Is.True, "node " + n + " within its parent");
                 }
                 for (int r = 0; r < cells; r++)
                 {
                     int3 leaf = nodes[leafOf[r]];
                     Assert.That(r >= leaf.x && r < leaf.y, Is.True, "rank " + r + " in its leaf");
-                    Assert.That(leaf.y - leaf.x, Is.LessThanOrEqualTo(VoronoiTree.LeafCells), "rank " + r + "'s leaf is small");
+                    Assert.That(leaf.y - leaf.x, Is.LessThanOrEqualTo(leafSize), "rank " + r + "'s leaf is small");
                 }
             }
             finally
@@ -61,7 +64,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
             try
             {
                 VoronoiSites.Generate(settings, s_Box, ref sites);
-                VoronoiTree.Layout(cells, ref nodes, ref leafOf);
+                VoronoiTree.Layout(cells, 1000000, ref nodes, ref leafOf);
                 VoronoiTree.Build(sites, s_Box, nodes, ref cellOfRank, ref boxes, ref scratch);
                 Assert.That(boxes.Length, Is.EqualTo(nodes.Length));
                 var rankOf = new int[cells];
