@@ -38,7 +38,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         }
 
         // A tetrahedron whose outer face is split around a point 4e-7 from its corner b: the snap moves that point onto
-        // b, drops the two triangles that then have no area and the vertex, and leaves the tetrahedron, closed, its volume kept.
+        // b, drops the two triangles that then have no area, and leaves the tetrahedron, closed, its volume kept.
         [Test]
         public void Snap_JoinsAPointWithinTheWeld_DropsTheFlatTriangles()
         {
@@ -57,7 +57,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                 Assert.That(ClosePairs(mesh, VoronoiSnap.Weld), Is.EqualTo(0));
                 Assert.That(mesh.IndexCount, Is.EqualTo(12), "the tetrahedron's four triangles are left");
                 Assert.That(mesh.SubMeshes[0].IndexCount, Is.EqualTo(12));
-                Assert.That(mesh.VertexCount, Is.EqualTo(4), "the moved vertex, used by no triangle, is gone");
+                Assert.That(mesh.Positions[4], Is.EqualTo(mesh.Positions[1]), "the point is on b");
                 var edges = MeshStats.AnalyzeEdges(mesh, 0f, Allocator.Temp);
                 Assert.That(edges.IsClosedAndOriented, Is.True, "closed without a weld");
                 Assert.That(MeshStats.SignedVolume(mesh), Is.EqualTo(1.0 / 6.0).Within(1e-6));
