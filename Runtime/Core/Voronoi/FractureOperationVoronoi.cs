@@ -60,11 +60,11 @@ namespace RealtimeDestruction.Core
                     Islands = m_RootIslands,
                     Edges = m_RootEdgeScratch,
                 };
-                m_Handles[0] = Go(root, dependsOn, schedule);
+                m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
                 var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-                closedHandle = Go(closed, dependsOn, schedule);
+                closedHandle = ScheduleOrRun(closed, dependsOn, schedule);
                 var sites = new VoronoiSitesJob { RootPieces = m_Slots[0].Pieces, Settings = clamped, Sites = m_Sites };
-                sitesHandle = Go(sites, m_Handles[0], schedule);
+                sitesHandle = ScheduleOrRun(sites, m_Handles[0], schedule);
                 var tree = new VoronoiTreeJob
                 {
                     RootPieces = m_Slots[0].Pieces,
@@ -74,13 +74,13 @@ namespace RealtimeDestruction.Core
                     Boxes = m_TreeBoxes,
                     Scratch = m_TreeScratch,
                 };
-                treeHandle = Go(tree, sitesHandle, schedule);
+                treeHandle = ScheduleOrRun(tree, sitesHandle, schedule);
 
                 // The nodes and cells read whether the input is closed (a closed input's cut that cannot close its
                 // section is put off, or skipped by a node), so they wait for the closedness check as well as the tree.
                 // Job k of the chain order (the nodes breadth first, then the cells by rank; a parent always before its
                 // children) runs on workspace k % chains after job k - chains.
-                JobHandle after = Both(treeHandle, closedHandle, schedule);
+                JobHandle after = Combine(treeHandle, closedHandle, schedule);
                 int interior = input.SubMeshes.Length;
                 for (int k = 0; k < jobs - 1; k++)
                 {
@@ -88,10 +88,10 @@ namespace RealtimeDestruction.Core
                     bool isNode = node < nodes;
                     int parentSlot = isNode ? NodeSlot(m_TreeNodes[node].z, cells) : NodeSlot(m_LeafOf[k - (nodes - 1)], cells);
                     int parentHandle = isNode ? ParentHandle(m_TreeNodes[node].z, cells) : ParentHandle(m_LeafOf[k - (nodes - 1)], cells);
-                    JobHandle dependsOnJobs = parentHandle >= 0 ? Both(after, m_Handles[parentHandle], schedule) : after;
+                    JobHandle dependsOnJobs = parentHandle >= 0 ? Combine(after, m_Handles[parentHandle], schedule) : after;
                     int previous = k - chains;
                     if (previous >= 0)
-                        dependsOnJobs = Both(dependsOnJobs, m_Handles[JobHandleIndex(previous, nodes, cells)], schedule);
+                        dependsOnJobs = Combine(dependsOnJobs, m_Handles[JobHandleIndex(previous, nodes, cells)], schedule);
                     int handle = JobHandleIndex(k, nodes, cells);
                     if (isNode)
                     {
@@ -109,7 +109,7 @@ namespace RealtimeDestruction.Core
                             OutputPieces = m_Slots[slot].Pieces,
                             Work = m_VoronoiWorkspaces[k % chains],
                         };
-                        m_Handles[handle] = Go(job, dependsOnJobs, schedule);
+                        m_Handles[handle] = ScheduleOrRun(job, dependsOnJobs, schedule);
                     }
                     else
                     {
@@ -129,7 +129,7 @@ namespace RealtimeDestruction.Core
                             Work = m_VoronoiWorkspaces[k % chains],
                             Notes = m_Slots[1 + rank].Notes,
                         };
-                        m_Handles[handle] = Go(job, dependsOnJobs, schedule);
+                        m_Handles[handle] = ScheduleOrRun(job, dependsOnJobs, schedule);
                     }
                 }
                 ScheduleResult(1, cells, clamped.Density, closedHandle, schedule, ref allMass, ref reserved, ref gathered);
