@@ -19,8 +19,10 @@ namespace RealtimeDestruction.Core
     /// remaining site's (its plane removes the most); a plane whose half-space holds the
     /// piece's bounds is skipped, one that excludes them ends the piece (it is not in the cell), and once the remaining
     /// sites are all more than twice as far from site i as any corner of the bounds, no remaining plane can cut it.</item>
-    /// <item>Islands and the budget: what is left is split into its connected parts; when the cell's parts of all
-    /// the input pieces exceed the cell's share of the piece budget, the smallest stay together in one piece.</item>
+    /// <item>Islands and the budget: what is left is split into its connected parts, each with its planar regions
+    /// triangulated again once (<see cref="PlanarRegionMerger"/>) and its vertices closer than the 1e-6 weld joined
+    /// (<see cref="VoronoiSnap"/>); when the cell's parts of all the input pieces exceed the cell's share of the piece
+    /// budget, the smallest stay together in one piece.</item>
     /// </list>
     /// Deterministic: the output depends only on the input pieces, the sites and the cell index.
     /// </summary>
@@ -293,7 +295,8 @@ namespace RealtimeDestruction.Core
         // the volume a little; a part whose volume moves by more than MergeVolumeTolerance of it is appended as
         // the cuts left it. (Merging after every cut, as the plane fracture does, would let the next cuts read fewer
         // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
-        // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.)
+        // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
+        // than the closedness weld are joined (VoronoiSnap).
         static void AppendParts(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             var merged = work.Merged;
@@ -315,7 +318,9 @@ namespace RealtimeDestruction.Core
                 else
                     unmerged.CopyTo(i, ref work.Positive);
                 VoronoiSnap.Snap(ref work.Positive, ref work.Snap);
-                output.Add(work.Positive);
+                // A part within the weld in every direction folds flat: nothing of it is left to be a piece.
+                if (work.Positive.IndexCount > 0)
+                    output.Add(work.Positive);
             }
             work.Merged = merged;
             work.Unmerged = unmerged;
