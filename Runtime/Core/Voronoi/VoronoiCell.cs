@@ -278,7 +278,7 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            AppendParts(parts, options.InteriorSubMesh, ref output, ref work);
+            AppendParts(parts, ref output, ref work);
             return capped;
         }
 
@@ -297,7 +297,7 @@ namespace RealtimeDestruction.Core
         // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
         // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
         // than the closedness weld are joined (VoronoiSnap).
-        static void AppendParts(int parts, int interior, ref MeshBatch output, ref VoronoiWorkspace work)
+        static void AppendParts(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             var merged = work.Merged;
             var unmerged = work.Unmerged;
@@ -307,17 +307,13 @@ namespace RealtimeDestruction.Core
                 merged.Add(work.Current);
             else
                 IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
-            bool merge = CapTriangles(work.Current, interior) * 3 >= work.Current.IndexCount / 3 * MergeMinCapShareThirds;
-            if (merge)
-            {
-                for (int i = 0; i < merged.Count; i++)
-                    unmerged.AddFrom(merged, i);
-                PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
-            }
+            for (int i = 0; i < merged.Count; i++)
+                unmerged.AddFrom(merged, i);
+            PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
             for (int i = 0; i < merged.Count; i++)
             {
-                if (!merge || math.abs(EntryVolume(merged, i) - EntryVolume(unmerged, i)) <=
-                    MergeVolumeTolerance * math.abs(EntryVolume(unmerged, i)))
+                double before = EntryVolume(unmerged, i), after = EntryVolume(merged, i);
+                if (math.abs(after - before) <= MergeVolumeTolerance * math.abs(before))
                     merged.CopyTo(i, ref work.Positive);
                 else
                     unmerged.CopyTo(i, ref work.Positive);
@@ -328,18 +324,6 @@ namespace RealtimeDestruction.Core
             }
             work.Merged = merged;
             work.Unmerged = unmerged;
-        }
-
-        /// <summary>A cell's piece is merged (<see cref="AppendParts"/>) only when its caps hold at least this many
-        /// thirds of its triangles: the merge passes over every vertex of the piece, and a piece that is mostly the
-        /// input's surface (the bunny's cells) has few cap triangles to win back.</summary>
-        public const int MergeMinCapShareThirds = 1;
-
-        static int CapTriangles(in MeshBuffers mesh, int interior)
-        {
-            if (interior < 0 || interior >= mesh.SubMeshes.Length)
-                return 0;
-            return mesh.SubMeshes[interior].IndexCount / 3;
         }
 
         static unsafe double EntryVolume(in MeshBatch batch, int index)
