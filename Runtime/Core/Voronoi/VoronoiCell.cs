@@ -1,5 +1,6 @@
 // Cuts one Voronoi cell out of a fracture's input pieces: the bisector planes of the other sites, one after the other.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -18,8 +19,10 @@ namespace RealtimeDestruction.Core
     /// remaining site's (its plane removes the most); a plane whose half-space holds the
     /// piece's bounds is skipped, one that excludes them ends the piece (it is not in the cell), and once the remaining
     /// sites are all more than twice as far from site i as any corner of the bounds, no remaining plane can cut it.</item>
-    /// <item>Islands and the budget: what is left is split into its connected parts; when the cell's parts of all
-    /// the input pieces exceed the cell's share of the piece budget, the smallest stay together in one piece.</item>
+    /// <item>Islands and the budget: what is left is split into its connected parts, each with its planar regions
+    /// triangulated again once (<see cref="PlanarRegionMerger"/>) and its vertices closer than the 1e-6 weld joined
+    /// (<see cref="VoronoiSnap"/>); when the cell's parts of all the input pieces exceed the cell's share of the piece
+    /// budget, the smallest stay together in one piece.</item>
     /// </list>
     /// Deterministic: the output depends only on the input pieces, the sites and the cell index.
     /// </summary>
@@ -275,11 +278,60 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            if (parts == 1)
-                output.Add(work.Current);
-            else
-                IslandSplitter.AppendCounted(work.Current, parts, ref output, ref work.Islands);
+            AppendParts(parts, ref output, ref work);
             return capped;
+        }
+
+        /// <summary>How much the planar-region merge of a finished part may move its volume, relative to it
+        /// (<see cref="AppendParts"/>): the cells' parts together then move the total by at most half of the 1e-6
+        /// relative the volumes must add up within.</summary>
+        public const double MergeVolumeTolerance = 5e-7;
+
+        // Appends the parts of work.Current (parts of them), each with its planar regions triangulated again from their
+        // boundaries (PlanarRegionMerger): a cell face's cap is made when its plane cuts a piece larger than the cell
+        // and split by every later plane that crosses it; once no plane cuts the part again, the face gets back one
+        // triangulation of its polygon. The merge takes a region within a tolerance of planar: a cap whose section took
+        // input vertices within the cut's tolerance of its plane is not exactly planar, and its new triangulation moves
+        // the volume a little; a part whose volume moves by more than MergeVolumeTolerance of it is appended as
+        // the cuts left it. (Merging after every cut, as the plane fracture does, would let the next cuts read fewer
+        // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
+        // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
+        // than the closedness weld are joined (VoronoiSnap).
+        static void AppendParts(int parts, ref MeshBatch output, ref VoronoiWorkspace work)
+        {
+            var merged = work.Merged;
+            var unmerged = work.Unmerged;
+            merged.Clear(work.Current.Layout);
+            unmerged.Clear(work.Current.Layout);
+            if (parts == 1)
+                merged.Add(work.Current);
+            else
+                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
+            for (int i = 0; i < merged.Count; i++)
+                unmerged.AddFrom(merged, i);
+            PlanarRegionMerger.Simplify(ref merged, 0, ref work.Merge);
+            for (int i = 0; i < merged.Count; i++)
+            {
+                double before = EntryVolume(unmerged, i), after = EntryVolume(merged, i);
+                if (math.abs(after - before) <= MergeVolumeTolerance * math.abs(before))
+                    merged.CopyTo(i, ref work.Positive);
+                else
+                    unmerged.CopyTo(i, ref work.Positive);
+                VoronoiSnap.Snap(ref work.Positive, ref work.Snap);
+                // A part within the weld in every direction folds flat: nothing of it is left to be a piece.
+                if (work.Positive.IndexCount > 0)
+                    output.Add(work.Positive);
+            }
+            work.Merged = merged;
+            work.Unmerged = unmerged;
+        }
+
+        static unsafe double EntryVolume(in MeshBatch batch, int index)
+        {
+            MeshBatchEntry e = batch.Entries[index];
+            float3* positions = (float3*)batch.Positions.GetUnsafeReadOnlyPtr() + e.VertexStart;
+            int* indices = (int*)batch.Indices.GetUnsafeReadOnlyPtr() + e.IndexStart;
+            return MeshStats.SignedVolume(positions, e.VertexCount, indices, e.IndexCount);
         }
 
         /// <summary>Planes among the nearest remaining sites' that <see cref="NextPlane"/> weighs for a large piece.</summary>
