@@ -10,6 +10,8 @@ namespace RealtimeDestruction.Core
     {
         public CutScratch Cut;
         public IslandScratch Islands;
+        public PlanarMergeScratch Merge;
+        public VoronoiSnapScratch Snap;
         /// <summary>The piece cut so far: the cell's part of one input piece after the planes cut until now.</summary>
         public MeshBuffers Current;
         public MeshBuffers Positive;
@@ -26,11 +28,17 @@ namespace RealtimeDestruction.Core
         public NativeList<int> Keep;
         /// <summary>The cell's pieces rebuilt within the budget before they replace the output.</summary>
         public MeshBatch Budgeted;
+        /// <summary>The piece cut so far, or its parts, with their planar regions merged (<see cref="VoronoiCell"/>),
+        /// and the parts as they were before, while the merge is checked.</summary>
+        public MeshBatch Merged;
+        public MeshBatch Unmerged;
 
         public VoronoiWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Cut = new CutScratch(allocator);
             Islands = new IslandScratch(allocator);
+            Merge = new PlanarMergeScratch(allocator);
+            Snap = new VoronoiSnapScratch(allocator);
             Current = new MeshBuffers(layout, 64, 64, 4, allocator);
             Positive = new MeshBuffers(layout, 64, 64, 4, allocator);
             Negative = new MeshBuffers(layout, 64, 64, 4, allocator);
@@ -40,6 +48,8 @@ namespace RealtimeDestruction.Core
             EntryParent = new NativeList<int>(16, allocator);
             Keep = new NativeList<int>(16, allocator);
             Budgeted = new MeshBatch(layout, 64, 64, allocator);
+            Merged = new MeshBatch(layout, 64, 64, allocator);
+            Unmerged = new MeshBatch(layout, 64, 64, allocator);
         }
 
         public bool IsCreated => Current.IsCreated;
@@ -48,6 +58,8 @@ namespace RealtimeDestruction.Core
         {
             Cut.Dispose();
             Islands.Dispose();
+            Merge.Dispose();
+            Snap.Dispose();
             Current.Dispose();
             Positive.Dispose();
             Negative.Dispose();
@@ -57,6 +69,8 @@ namespace RealtimeDestruction.Core
             EntryParent.Dispose();
             Keep.Dispose();
             Budgeted.Dispose();
+            Merged.Dispose();
+            Unmerged.Dispose();
         }
     }
 }
