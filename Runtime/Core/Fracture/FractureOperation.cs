@@ -184,20 +184,7 @@ namespace RealtimeDestruction.Core
             JobHandle closedHandle = default, allMass = default, reserved = default, gathered = default;
             try
             {
-                var root = new FractureRootJob
-                {
-                    Input = input,
-                    Settings = clamped,
-                    Output = m_Slots[0].Meshes,
-                    OutputPieces = m_Slots[0].Pieces,
-                    OutputBudget = m_Slots[0].Budget,
-                    Status = m_Status,
-                    Islands = m_RootIslands,
-                    Edges = m_RootEdgeScratch,
-                };
-                m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
-                var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-                closedHandle = ScheduleOrRun(closed, dependsOn, schedule);
+                closedHandle = ScheduleRoot(input, clamped, dependsOn, schedule);
 
                 ScheduleGenerations(clamped, input.SubMeshes.Length, schedule);
 
@@ -207,16 +194,51 @@ namespace RealtimeDestruction.Core
             }
             catch
             {
-                for (int i = 0; i < slotCount; i++)
-                    m_Handles[i].Complete();
-                closedHandle.Complete();
-                allMass.Complete();
-                reserved.Complete();
-                gathered.Complete();
-                m_Pending = false;
-                m_HasResult = false;
+                CompleteStarted(slotCount, closedHandle, allMass, reserved, gathered);
                 throw;
             }
+            Started(gathered, schedule);
+        }
+
+        // The start of every pattern's graph: the FractureRootJob (checks the input, writes its connected parts into
+        // slot 0; its handle in m_Handles[0]) and beside it the InputClosedJob, whose handle it returns.
+        JobHandle ScheduleRoot(in MeshBuffers input, in FractureSettings clamped, JobHandle dependsOn, bool schedule)
+        {
+            var root = new FractureRootJob
+            {
+                Input = input,
+                Settings = clamped,
+                Output = m_Slots[0].Meshes,
+                OutputPieces = m_Slots[0].Pieces,
+                OutputBudget = m_Slots[0].Budget,
+                Status = m_Status,
+                Islands = m_RootIslands,
+                Edges = m_RootEdgeScratch,
+            };
+            m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
+            var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
+            return ScheduleOrRun(closed, dependsOn, schedule);
+        }
+
+        // After a Schedule threw while a graph was built: every job made so far is completed (the first handleCount
+        // of m_Handles and the given handles; the caller completes any other), so none is left running on buffers the
+        // next fracture or a pool reuses, and the operation holds no result.
+        void CompleteStarted(int handleCount, JobHandle closedHandle, JobHandle allMass, JobHandle reserved,
+            JobHandle gathered)
+        {
+            for (int i = 0; i < handleCount; i++)
+                m_Handles[i].Complete();
+            closedHandle.Complete();
+            allMass.Complete();
+            reserved.Complete();
+            gathered.Complete();
+            m_Pending = false;
+            m_HasResult = false;
+        }
+
+        // A graph built: its last handle is the operation's, and scheduled jobs start now.
+        void Started(JobHandle gathered, bool schedule)
+        {
             m_Handle = gathered;
             m_Pending = schedule;
             m_HasResult = true;

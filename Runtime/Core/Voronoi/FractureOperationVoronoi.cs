@@ -49,20 +49,7 @@ namespace RealtimeDestruction.Core
                 reserved = default, gathered = default;
             try
             {
-                var root = new FractureRootJob
-                {
-                    Input = input,
-                    Settings = clamped,
-                    Output = m_Slots[0].Meshes,
-                    OutputPieces = m_Slots[0].Pieces,
-                    OutputBudget = m_Slots[0].Budget,
-                    Status = m_Status,
-                    Islands = m_RootIslands,
-                    Edges = m_RootEdgeScratch,
-                };
-                m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
-                var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-                closedHandle = ScheduleOrRun(closed, dependsOn, schedule);
+                closedHandle = ScheduleRoot(input, clamped, dependsOn, schedule);
                 var sites = new VoronoiSitesJob { RootPieces = m_Slots[0].Pieces, Settings = clamped, Sites = m_Sites };
                 sitesHandle = ScheduleOrRun(sites, m_Handles[0], schedule);
                 var tree = new VoronoiTreeJob
@@ -136,24 +123,13 @@ namespace RealtimeDestruction.Core
             }
             catch
             {
-                for (int i = 0; i < jobs; i++)
-                    m_Handles[i].Complete();
-                closedHandle.Complete();
                 sitesHandle.Complete();
                 treeHandle.Complete();
-                allMass.Complete();
-                reserved.Complete();
-                gathered.Complete();
-                m_Pending = false;
-                m_HasResult = false;
+                CompleteStarted(jobs, closedHandle, allMass, reserved, gathered);
                 throw;
             }
-            m_Handle = gathered;
             m_NotingCells = cells;
-            m_Pending = schedule;
-            m_HasResult = true;
-            if (schedule)
-                JobHandle.ScheduleBatchedJobs();
+            Started(gathered, schedule);
         }
 
         // Slots and handles: 0 the root, 1 + r the cell of rank r, 1 + cells + n - 1 node n >= 1 of the tree (node 0
