@@ -251,17 +251,7 @@ namespace RealtimeDestruction.Core
                     capped = false;
                     closed = false;
                 }
-                MeshBuffers previous = work.Current;
-                if (keep > 0f)
-                {
-                    work.Current = work.Positive;
-                    work.Positive = previous;
-                }
-                else
-                {
-                    work.Current = work.Negative;
-                    work.Negative = previous;
-                }
+                work.KeepSide(keep > 0f);
                 inPlace = false;
                 weigh = true;
                 source = MeshSource.From(work.Current);

@@ -91,17 +91,7 @@ namespace RealtimeDestruction.Core
                         continue;
                     if (inputClosed && (result.OpenChainCount != 0 || result.UncappedLoopCount != 0))
                         continue;
-                    MeshBuffers previous = work.Current;
-                    if (keep > 0)
-                    {
-                        work.Current = work.Positive;
-                        work.Positive = previous;
-                    }
-                    else
-                    {
-                        work.Current = work.Negative;
-                        work.Negative = previous;
-                    }
+                    work.KeepSide(keep > 0);
                     inPlace = false;
                     source = MeshSource.From(work.Current);
                     bounds = BoundsOf(work.Current);

@@ -33,6 +33,23 @@ namespace RealtimeDestruction.Core
         public MeshBatch Merged;
         public MeshBatch Unmerged;
 
+        /// <summary>After a cut into <see cref="Positive"/> and <see cref="Negative"/>: the side kept becomes
+        /// <see cref="Current"/>, and the buffers it held take that side's place for the next cut.</summary>
+        public void KeepSide(bool positive)
+        {
+            MeshBuffers previous = Current;
+            if (positive)
+            {
+                Current = Positive;
+                Positive = previous;
+            }
+            else
+            {
+                Current = Negative;
+                Negative = previous;
+            }
+        }
+
         public VoronoiWorkspace(VertexLayout layout, AllocatorManager.AllocatorHandle allocator)
         {
             Cut = new CutScratch(allocator);
