@@ -3,7 +3,6 @@
 using System;
 using System.IO;
 using System.Linq;
-using System.Runtime.InteropServices;
 using System.Threading.Tasks;
 using NUnit.Framework;
 
@@ -19,15 +18,6 @@ namespace RealtimeDestruction.Shatter.Tests
 
         [TearDown]
         public void TearDown() => m_Harness.Dispose();
-
-        [DllImport("libc", SetLastError = true)]
-        static extern int mkfifo(string path, uint mode);
-
-        static void RequireUnix()
-        {
-            if (RuntimeInformation.IsOSPlatform(OSPlatform.Windows))
-                Assert.Ignore("devices and FIFOs are POSIX files");
-        }
 
         // The input's files: the .gltf and the buffer and image beside it.
         string[] m_Inputs;
@@ -62,7 +52,7 @@ namespace RealtimeDestruction.Shatter.Tests
         [TestCase(".png", "/dev/urandom")]
         public void Run_ReferencedFileIsALinkToADevice_IsRefusedWithoutReadingIt(string ext, string device)
         {
-            RequireUnix();
+            PosixFiles.RequireUnix();
             string referenced = SaveBox(ext, out string gltf);
             File.Delete(referenced);
             File.CreateSymbolicLink(referenced, device);
@@ -72,10 +62,10 @@ namespace RealtimeDestruction.Shatter.Tests
         [Test]
         public void Run_ReferencedBufferIsAFifo_IsRefusedWithoutOpeningIt()
         {
-            RequireUnix();
+            PosixFiles.RequireUnix();
             string referenced = SaveBox(".bin", out string gltf);
             File.Delete(referenced);
-            Assert.That(mkfifo(referenced, Convert.ToUInt32("644", 8)), Is.EqualTo(0), "mkfifo");
+            Assert.That(PosixFiles.MakeFifo(referenced), Is.EqualTo(0), "mkfifo");
             AssertRefused(RunBounded(gltf), gltf, referenced, "not a regular file");
         }
 

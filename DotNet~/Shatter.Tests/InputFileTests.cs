@@ -2,7 +2,6 @@
 // opened, with exit 2 and one line; a link to a regular file is read through.
 using System;
 using System.IO;
-using System.Runtime.InteropServices;
 using System.Threading.Tasks;
 using NUnit.Framework;
 
@@ -18,15 +17,6 @@ namespace RealtimeDestruction.Shatter.Tests
 
         [TearDown]
         public void TearDown() => m_Harness.Dispose();
-
-        [DllImport("libc", SetLastError = true)]
-        static extern int mkfifo(string path, uint mode);
-
-        static void RequireUnix()
-        {
-            if (RuntimeInformation.IsOSPlatform(OSPlatform.Windows))
-                Assert.Ignore("devices and FIFOs are POSIX files");
-        }
 
         // Runs on another thread so that a run blocked in open() fails the test instead of hanging it.
         ShatterOutcome RunBounded(params string[] args)
@@ -49,7 +39,7 @@ namespace RealtimeDestruction.Shatter.Tests
         [TestCase("n.glb", "/dev/null")]
         public void Run_LinkToADevice_IsRefusedWithoutReadingIt(string name, string device)
         {
-            RequireUnix();
+            PosixFiles.RequireUnix();
             File.CreateSymbolicLink(m_Harness.PathOf(name), device);
             AssertRefused(RunBounded(m_Harness.PathOf(name)), "not a regular file", name);
         }
@@ -57,8 +47,8 @@ namespace RealtimeDestruction.Shatter.Tests
         [Test]
         public void Run_Fifo_IsRefusedWithoutOpeningIt()
         {
-            RequireUnix();
-            Assert.That(mkfifo(m_Harness.PathOf("f.obj"), Convert.ToUInt32("644", 8)), Is.EqualTo(0), "mkfifo");
+            PosixFiles.RequireUnix();
+            Assert.That(PosixFiles.MakeFifo(m_Harness.PathOf("f.obj")), Is.EqualTo(0), "mkfifo");
             AssertRefused(RunBounded(m_Harness.PathOf("f.obj")), "not a regular file", "f.obj");
         }
 
