@@ -3,6 +3,7 @@
 // caps turn part of the way.
 using NUnit.Framework;
 using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Core.Fixtures;
 using Unity.Collections;
 using Unity.Mathematics;
 
@@ -21,33 +22,18 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             double weighted = 0, area = 0;
             caps = 0;
             float3 d = math.normalize(direction);
-            var piece = new MeshBuffers(input.Layout, 64, 64, 4, Allocator.Persistent);
-            try
+            foreach (float3x3 triangle in CapTriangles.Of(input, result))
             {
-                for (int i = 0; i < result.Count; i++)
-                {
-                    result.Meshes.CopyTo(i, ref piece);
-                    SubMeshRange interior = piece.SubMeshes[input.SubMeshCount];
-                    for (int t = interior.IndexStart; t < interior.IndexStart + interior.IndexCount; t += 3)
-                    {
-                        float3 a = piece.Positions[piece.Indices[t]];
-                        float3 b = piece.Positions[piece.Indices[t + 1]];
-                        float3 c = piece.Positions[piece.Indices[t + 2]];
-                        float3 n = math.cross(b - a, c - a);
-                        double twiceArea = math.length(n);
-                        if (twiceArea < 1e-6)
-                            continue; // too small for its normal to mean anything in float
-                        double cos = System.Math.Abs(math.dot(n, d)) / twiceArea;
-                        largest = System.Math.Max(largest, cos);
-                        weighted += cos * twiceArea;
-                        area += twiceArea;
-                        caps++;
-                    }
-                }
-            }
-            finally
-            {
-                piece.Dispose();
+                float3 a = triangle.c0, b = triangle.c1, c = triangle.c2;
+                float3 n = math.cross(b - a, c - a);
+                double twiceArea = math.length(n);
+                if (twiceArea < 1e-6)
+                    continue; // too small for its normal to mean anything in float
+                double cos = System.Math.Abs(math.dot(n, d)) / twiceArea;
+                largest = System.Math.Max(largest, cos);
+                weighted += cos * twiceArea;
+                area += twiceArea;
+                caps++;
             }
             mean = area > 0 ? weighted / area : 0;
         }

@@ -3,6 +3,7 @@
 // centre, which any such plane halves.
 using NUnit.Framework;
 using RealtimeDestruction.Core;
+using RealtimeDestruction.Tests.Core.Fixtures;
 using Unity.Collections;
 using Unity.Mathematics;
 
@@ -20,27 +21,14 @@ namespace RealtimeDestruction.Tests.Core.Fracture
         {
             double largest = 0;
             caps = 0;
-            var piece = new MeshBuffers(input.Layout, 64, 64, 4, Allocator.Persistent);
-            try
+            foreach (float3x3 triangle in CapTriangles.Of(input, result))
             {
-                for (int i = 0; i < result.Count; i++)
-                {
-                    result.Meshes.CopyTo(i, ref piece);
-                    SubMeshRange interior = piece.SubMeshes[input.SubMeshCount];
-                    for (int t = interior.IndexStart; t < interior.IndexStart + interior.IndexCount; t += 3)
-                    {
-                        float3 a = piece.Positions[piece.Indices[t]];
-                        float3 n = math.cross(piece.Positions[piece.Indices[t + 1]] - a, piece.Positions[piece.Indices[t + 2]] - a);
-                        if (math.length(n) < 1e-4f)
-                            continue;
-                        largest = System.Math.Max(largest, System.Math.Abs(math.dot(math.normalize(n), point - a)));
-                        caps++;
-                    }
-                }
-            }
-            finally
-            {
-                piece.Dispose();
+                float3 a = triangle.c0;
+                float3 n = math.cross(triangle.c1 - a, triangle.c2 - a);
+                if (math.length(n) < 1e-4f)
+                    continue;
+                largest = System.Math.Max(largest, System.Math.Abs(math.dot(math.normalize(n), point - a)));
+                caps++;
             }
             return largest;
         }
