@@ -1,5 +1,6 @@
 // Joins a Voronoi cell's vertices that lie closer than the closedness weld without being equal.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -231,27 +232,10 @@ namespace RealtimeDestruction.Core
 
         static int Vertex(ulong key) => (int)(key & 0xFFFFFFFFu);
 
-        // Union-find over positions in the sorted order; the root is the smaller position.
-        static int Find(int a, ref VoronoiSnapScratch s)
-        {
-            while (s.Parent[a] != a)
-            {
-                int up = s.Parent[s.Parent[a]];
-                s.Parent[a] = up;
-                a = up;
-            }
-            return a;
-        }
+        // Union-find over positions in the sorted order (UnionFind's lowest-index form): the root is the smaller position.
+        static unsafe int Find(int a, ref VoronoiSnapScratch s) => UnionFind.Find((int*)s.Parent.GetUnsafePtr(), a);
 
-        static void Union(int a, int b, ref VoronoiSnapScratch s)
-        {
-            int ra = Find(a, ref s), rb = Find(b, ref s);
-            if (ra == rb)
-                return;
-            if (ra < rb)
-                s.Parent[rb] = ra;
-            else
-                s.Parent[ra] = rb;
-        }
+        static unsafe void Union(int a, int b, ref VoronoiSnapScratch s) =>
+            UnionFind.UnionByLowestIndex((int*)s.Parent.GetUnsafePtr(), a, b);
     }
 }
