@@ -24,9 +24,15 @@ namespace RealtimeDestruction.Core
             byte* flags = s.Flags.GetUnsafePtr();
             int seen = 2 * index, boundaryMark = 2 * index + 1;
 
-            // One pass over the triangles: their edge keys, their distinct vertices (each once, s.RegionVertices)
-            // and Newell's normal of the plane. The point tests below run over the distinct vertices: every one is
-            // a maximum or an all-points predicate, the same whatever the order or repetition of the points.
+            // The quick planarity test first: a curved region (the input's own surface) fails it at one of its first
+            // vertices, before its edges are keyed.
+            if (!RoughPlane(p, tri, order, g0, g1, out float3 roughNormal, out float3 roughOrigin, out float roughTolerance))
+                return region;
+
+            // One pass over the triangles: their edge keys, their distinct vertices (each once, s.RegionVertices,
+            // each within the quick test's distance of its plane) and Newell's normal of the plane. The point tests
+            // run over the distinct vertices: every one is a maximum or an all-points predicate, the same whatever
+            // the order or repetition of the points, so a region fails them wherever its first failing point comes.
             s.EdgeKeys.Clear();
             s.RegionVertices.Clear();
             double nx = 0, ny = 0, nz = 0;
@@ -46,6 +52,8 @@ namespace RealtimeDestruction.Core
                         return region;
                     if (stamp[v] != seen)
                     {
+                        if (math.abs(math.dot(p[v] - roughOrigin, roughNormal)) > roughTolerance)
+                            return region;
                         stamp[v] = seen;
                         s.RegionVertices.Add(v);
                     }
@@ -59,8 +67,6 @@ namespace RealtimeDestruction.Core
             }
             int* vertices = s.RegionVertices.GetUnsafePtr();
             int distinct = s.RegionVertices.Length;
-            if (!RoughlyPlanar(p, tri, order, g0, g1, vertices, distinct))
-                return region;
             double length = System.Math.Sqrt(nx * nx + ny * ny + nz * nz);
             if (!(length > 0))
                 return region;
@@ -172,12 +178,15 @@ namespace RealtimeDestruction.Core
             return region;
         }
 
-        // A quick test before any sorting: every point within a loose distance of the plane of the best-shaped of
-        // the region's first eight triangles (the one of largest area over its longest side squared, so a sliver's
-        // rounded normal is not taken), so a curved surface is ruled out within its first few triangles.
-        static bool RoughlyPlanar(float3* p, int* tri, int* order, int g0, int g1, int* vertices, int vertexCount)
+        // The quick test's plane, before any sorting: every point must lie within a loose distance of the plane of
+        // the best-shaped of the region's first eight triangles (the one of largest area over its longest side
+        // squared, so a sliver's rounded normal is not taken), so a curved surface is ruled out within its first few
+        // points. False when none of them has an area.
+        static bool RoughPlane(float3* p, int* tri, int* order, int g0, int g1, out float3 normal, out float3 origin,
+            out float tolerance)
         {
-            float3 normal = default, origin = default;
+            normal = default;
+            origin = default;
             float scale = 0f, bestShape = 0f;
             for (int i = g0; i < g1 && i < g0 + 8; i++)
             {
@@ -195,15 +204,10 @@ namespace RealtimeDestruction.Core
                     scale = math.sqrt(longest) + math.cmax(math.abs(a));
                 }
             }
-            if (!(bestShape > 0f))
-                return false;
             // Loose on purpose (a tenth of that triangle's longest side plus its coordinates' size): the exact
             // test follows.
-            float tolerance = 0.1f * scale;
-            for (int k = 0; k < vertexCount; k++)
-                if (math.abs(math.dot(p[vertices[k]] - origin, normal)) > tolerance)
-                    return false;
-            return true;
+            tolerance = 0.1f * scale;
+            return bestShape > 0f;
         }
 
         // False only when the exact plane test of Analyse must fail, whatever boundary point it starts from: the
