@@ -153,7 +153,7 @@ namespace RealtimeDestruction.Core
             for (int d = 0; d < s.Deferred.Length; d++)
             {
                 int r = s.Deferred[d];
-                PlanarRegion region = s.Regions[r];
+                ref PlanarRegion region = ref s.Regions.ElementAt(r);
                 bool shares = false;
                 for (int i = region.OrderStart; i < region.OrderEnd && !shares; i++)
                 {

@@ -71,6 +71,78 @@ namespace RealtimeDestruction.Core
             return removed;
         }
 
+        /// <summary>Appends <paramref name="mesh"/> (one piece, of the batch's layout) to <paramref name="batch"/> as
+        /// <see cref="Simplify(ref MeshBatch, int, int, ref PlanarMergeScratch)"/> would leave it after
+        /// <see cref="MeshBatch.Add"/>, the same bytes, but read where it lies and written once: its new triangles and
+        /// the vertices they use, or the mesh as it is when nothing changes. Returns the number of triangles removed
+        /// (-1, with nothing appended, for a mesh of another layout, as <see cref="MeshBatch.Add"/>).</summary>
+        public static int AppendSimplified(ref MeshBatch batch, in MeshBuffers mesh, int onlySubMesh, ref PlanarMergeScratch s)
+        {
+            if (mesh.Layout != batch.Layout)
+                return batch.Add(mesh) < 0 ? -1 : 0;
+            // The mesh's lists seen as a batch of one piece (no entry list: the merge reads the lists only).
+            var source = new MeshBatch
+            {
+                Layout = mesh.Layout,
+                Positions = mesh.Positions,
+                Attributes = mesh.Attributes,
+                Indices = mesh.Indices,
+                SubMeshes = mesh.SubMeshes,
+            };
+            var e = new MeshBatchEntry
+            {
+                VertexCount = mesh.Positions.Length,
+                IndexCount = mesh.Indices.Length,
+                SubMeshCount = mesh.SubMeshes.Length,
+            };
+            if (!(SubMeshesInOrder(source, e) && MergePiece(source, e, onlySubMesh, ref s)))
+            {
+                batch.Add(mesh);
+                return 0;
+            }
+            int kept = MarkUsed(e.VertexCount, ref s);
+            int* remap = s.Remap.GetUnsafePtr();
+            int stride = batch.Layout.Stride;
+            var entry = new MeshBatchEntry
+            {
+                VertexStart = batch.Positions.Length,
+                VertexCount = kept,
+                IndexStart = batch.Indices.Length,
+                IndexCount = s.NewIndices.Length,
+                SubMeshStart = batch.SubMeshes.Length,
+                SubMeshCount = e.SubMeshCount,
+            };
+            batch.Positions.ResizeUninitialized(entry.VertexStart + kept);
+            batch.Attributes.ResizeUninitialized((entry.VertexStart + kept) * stride);
+            batch.Indices.ResizeUninitialized(entry.IndexStart + entry.IndexCount);
+            batch.SubMeshes.ResizeUninitialized(entry.SubMeshStart + entry.SubMeshCount);
+            float3* fromPos = mesh.Positions.GetUnsafePtr();
+            float* fromAttr = mesh.Attributes.GetUnsafePtr();
+            float3* pos = batch.Positions.GetUnsafePtr() + entry.VertexStart;
+            float* attr = batch.Attributes.GetUnsafePtr() + (long)entry.VertexStart * stride;
+            for (int v = 0; v < e.VertexCount; v++)
+            {
+                int to = remap[v];
+                if (to < 0)
+                    continue;
+                pos[to] = fromPos[v];
+                UnsafeUtility.MemCpy(attr + (long)to * stride, fromAttr + (long)v * stride, (long)stride * sizeof(float));
+            }
+            int* fresh = s.NewIndices.GetUnsafePtr();
+            int* idx = batch.Indices.GetUnsafePtr() + entry.IndexStart;
+            for (int j = 0; j < entry.IndexCount; j++)
+                idx[j] = remap[fresh[j]];
+            int written = 0;
+            for (int sm = 0; sm < e.SubMeshCount; sm++)
+            {
+                int count = s.SubMeshCounts[sm];
+                batch.SubMeshes[entry.SubMeshStart + sm] = new SubMeshRange(written, count);
+                written += count;
+            }
+            batch.Entries.Add(entry);
+            return (e.IndexCount - entry.IndexCount) / 3;
+        }
+
         // Submesh ranges back to back from 0 to the piece's index count, as the cut writes them.
         internal static bool SubMeshesInOrder(in MeshBatch batch, in MeshBatchEntry e)
         {
@@ -94,8 +166,11 @@ namespace RealtimeDestruction.Core
             if (!SubMeshesInOrder(batch, e) || PlanarRegionFinder.FindRegions(batch, e, -1, false, ref s) == 0)
                 return false;
             for (int r = 0; r < s.Regions.Length; r++)
-                if (s.Regions[r].Valid && s.Regions[r].SubMesh != exceptSubMesh)
+            {
+                ref PlanarRegion region = ref s.Regions.ElementAt(r);
+                if (region.Valid && region.SubMesh != exceptSubMesh)
                     return true;
+            }
             return false;
         }
 
@@ -157,7 +232,8 @@ namespace RealtimeDestruction.Core
                 }
                 for (int r = 0; r < s.Regions.Length; r++)
                 {
-                    PlanarRegion region = s.Regions[r];
+                    // By reference: a region is a large struct, and most are skipped on their submesh.
+                    ref PlanarRegion region = ref s.Regions.ElementAt(r);
                     if (region.SubMesh != sm)
                         continue;
                     bool hasDropped = false;
@@ -241,10 +317,10 @@ namespace RealtimeDestruction.Core
                 }
         }
 
-        // Writes the piece at the cursors with its new index buffer and only the vertices still used.
-        static void Rewrite(ref MeshBatch batch, ref MeshBatchEntry e, int vCursor, int iCursor, ref PlanarMergeScratch s)
+        // s.Remap: for each of the piece's vertexCount vertices, its number among those s.NewIndices uses (in vertex
+        // order), or -1 when no new triangle uses it. Returns how many are used.
+        static int MarkUsed(int vertexCount, ref PlanarMergeScratch s)
         {
-            int vertexCount = e.VertexCount;
             s.Remap.ResizeUninitialized(vertexCount);
             int* remap = s.Remap.GetUnsafePtr();
             UnsafeUtility.MemSet(remap, 0xFF, (long)vertexCount * sizeof(int));
@@ -252,23 +328,36 @@ namespace RealtimeDestruction.Core
             int indexCount = s.NewIndices.Length;
             for (int j = 0; j < indexCount; j++)
                 remap[fresh[j]] = 0;
+            int kept = 0;
+            for (int v = 0; v < vertexCount; v++)
+                if (remap[v] >= 0)
+                    remap[v] = kept++;
+            return kept;
+        }
+
+        // Writes the piece at the cursors with its new index buffer and only the vertices still used.
+        static void Rewrite(ref MeshBatch batch, ref MeshBatchEntry e, int vCursor, int iCursor, ref PlanarMergeScratch s)
+        {
+            int vertexCount = e.VertexCount;
+            int kept = MarkUsed(vertexCount, ref s);
+            int* remap = s.Remap.GetUnsafePtr();
+            int* fresh = s.NewIndices.GetUnsafePtr();
+            int indexCount = s.NewIndices.Length;
 
             float3* pos = batch.Positions.GetUnsafePtr();
             float* attr = batch.Attributes.GetUnsafePtr();
             int stride = batch.Layout.Stride;
-            int kept = 0;
             for (int v = 0; v < vertexCount; v++)
             {
-                if (remap[v] < 0)
+                int to = remap[v];
+                if (to < 0)
                     continue;
-                remap[v] = kept;
-                // Forward copies: the destination never lies after the source.
-                pos[vCursor + kept] = pos[e.VertexStart + v];
+                // Forward copies: the destination never lies after the source (to <= v, vCursor <= VertexStart).
+                pos[vCursor + to] = pos[e.VertexStart + v];
                 float* from = attr + (long)(e.VertexStart + v) * stride;
-                float* to = attr + (long)(vCursor + kept) * stride;
+                float* dest = attr + (long)(vCursor + to) * stride;
                 for (int j = 0; j < stride; j++)
-                    to[j] = from[j];
-                kept++;
+                    dest[j] = from[j];
             }
 
             // The new indices are in scratch memory, so the piece's old ones may be overwritten freely.
@@ -288,28 +377,41 @@ namespace RealtimeDestruction.Core
             e.IndexCount = indexCount;
         }
 
-        // Moves an unchanged piece down to the cursors (forward copies, the destination never after the source).
+        // Moves an unchanged piece down to the cursors (the destination never lies after the source).
         static void Move(ref MeshBatch batch, ref MeshBatchEntry e, int vCursor, int iCursor)
         {
             if (vCursor != e.VertexStart)
             {
-                float3* pos = batch.Positions.GetUnsafePtr();
-                float* attr = batch.Attributes.GetUnsafePtr();
                 int stride = batch.Layout.Stride;
-                for (int v = 0; v < e.VertexCount; v++)
-                    pos[vCursor + v] = pos[e.VertexStart + v];
-                long from = (long)e.VertexStart * stride, to = (long)vCursor * stride, n = (long)e.VertexCount * stride;
-                for (long j = 0; j < n; j++)
-                    attr[to + j] = attr[from + j];
+                MoveDown((byte*)batch.Positions.GetUnsafePtr(), (long)vCursor * sizeof(float3),
+                    (long)e.VertexStart * sizeof(float3), (long)e.VertexCount * sizeof(float3));
+                MoveDown((byte*)batch.Attributes.GetUnsafePtr(), (long)vCursor * stride * sizeof(float),
+                    (long)e.VertexStart * stride * sizeof(float), (long)e.VertexCount * stride * sizeof(float));
                 e.VertexStart = vCursor;
             }
             if (iCursor != e.IndexStart)
             {
-                int* idx = batch.Indices.GetUnsafePtr();
-                for (int j = 0; j < e.IndexCount; j++)
-                    idx[iCursor + j] = idx[e.IndexStart + j];
+                MoveDown((byte*)batch.Indices.GetUnsafePtr(), (long)iCursor * sizeof(int), (long)e.IndexStart * sizeof(int),
+                    (long)e.IndexCount * sizeof(int));
                 e.IndexStart = iCursor;
             }
+        }
+
+        // Copies bytes [from, from + size) of buffer to [to, to + size), to < from, all multiples of 4, front to back:
+        // in blocks of at most from - to bytes (no block overlaps its own source, and each overwrites only bytes
+        // already copied), or word by word when that gap is short.
+        static void MoveDown(byte* buffer, long to, long from, long size)
+        {
+            long gap = from - to;
+            if (gap < 256 && gap < size)
+            {
+                int* dest = (int*)(buffer + to), source = (int*)(buffer + from);
+                for (long j = 0; j < size / 4; j++)
+                    dest[j] = source[j];
+                return;
+            }
+            for (long offset = 0; offset < size; offset += gap)
+                UnsafeUtility.MemCpy(buffer + to + offset, buffer + from + offset, gap < size - offset ? gap : size - offset);
         }
     }
 }

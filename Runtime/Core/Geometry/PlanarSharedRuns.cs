@@ -24,7 +24,7 @@ namespace RealtimeDestruction.Core
             int marked = 0;
             for (int r = 0; r < s.Regions.Length; r++)
             {
-                PlanarRegion region = s.Regions[r];
+                ref PlanarRegion region = ref s.Regions.ElementAt(r);
                 if (!region.Valid)
                     continue;
                 for (int i = 0; i < region.BoundaryCount; i++)
@@ -47,7 +47,7 @@ namespace RealtimeDestruction.Core
             // Both of a pair or neither, whatever the rounding of the run test from either side.
             for (int r = 0; r < s.Regions.Length; r++)
             {
-                PlanarRegion region = s.Regions[r];
+                ref PlanarRegion region = ref s.Regions.ElementAt(r);
                 for (int i = 0; i < region.BoundaryCount; i++)
                 {
                     int v = s.Boundary[region.BoundaryStart + i];

@@ -181,8 +181,12 @@ namespace RealtimeDestruction.Core
                 Output.CommitTail(tail);
             else
                 IslandSplitter.AppendCounted(Work.Negative, negativeParts, ref Output, ref Work.Islands);
-            IslandSplitter.AppendCounted(Work.Positive, positiveParts, ref Output, ref Work.PositiveIslands);
-            if (oneLoop && HasDust(result, first))
+            // A positive side of one part goes into the output merged, read where the cut wrote it (below); one of
+            // several is split into the output first.
+            bool positiveWhole = positiveParts == 1;
+            if (!positiveWhole)
+                IslandSplitter.AppendCounted(Work.Positive, positiveParts, ref Output, ref Work.PositiveIslands);
+            if (oneLoop && HasDust(result, first, positiveWhole))
             {
                 Output.Entries.ResizeUninitialized(first);
                 Output.TruncateTo(tail);
@@ -191,6 +195,8 @@ namespace RealtimeDestruction.Core
             // Planar regions this cut crossed get their polygons back (PlanarRegionMerger), so later cuts do not
             // split their spokes again.
             PlanarRegionMerger.Simplify(ref Output, first, m_MergeSubMesh, ref Work.Merge);
+            if (positiveWhole)
+                PlanarRegionMerger.AppendSimplified(ref Output, Work.Positive, m_MergeSubMesh, ref Work.Merge);
             for (int index = first; index < Output.Count; index++)
             {
                 OutputPieces.Add(new FracturePiece
@@ -243,16 +249,17 @@ namespace RealtimeDestruction.Core
             return result.UncappedLoopCount == 0 && result.OpenChainCount == 0;
         }
 
-        // True when the section closed and a part from `first` on holds less than the volume floor. For a cut of one
-        // part per side (the one-loop shortcut), where such a part is the whole of its side.
-        bool HasDust(in CutResult result, int first)
+        // True when the section closed and a part from `first` on, or the positive side in Work.Positive when
+        // `positiveApart` (not yet in the output), holds less than the volume floor. For a cut of one part per side
+        // (the one-loop shortcut), where such a part is the whole of its side.
+        bool HasDust(in CutResult result, int first, bool positiveApart)
         {
             if (!(m_VolumeFloor > 0f) || !SectionCloses(result))
                 return false;
             for (int index = first; index < Output.Count; index++)
                 if (!(math.abs(MeshStats.SignedVolume(MeshSource.From(Output, index))) >= m_VolumeFloor))
                     return true;
-            return false;
+            return positiveApart && !(math.abs(MeshStats.SignedVolume(MeshSource.From(Work.Positive))) >= m_VolumeFloor);
         }
 
         static float3 VertexMean(in MeshBatch batch, int index)
