@@ -47,8 +47,11 @@ namespace RealtimeDestruction.Core
         public NativeList<float2> Points2;
         public NativeList<float3> Positions;
         public NativeList<int3> Triangles;
-        // The piece's new index buffer (piece vertex indices) and the index count of each submesh in it.
+        // The piece's new index buffer (piece vertex indices) after its KeptIndexCount leading indices, which stay as
+        // they are (the submeshes before the searched one, when it is the last; else 0), and the index count of each
+        // submesh.
         public NativeList<int> NewIndices;
+        public int KeptIndexCount;
         public NativeList<int> SubMeshCounts;
         // Edges that did not exist before (piece vertex pairs), and per kept boundary point whether its edge
         // spans dropped points.
@@ -62,6 +65,7 @@ namespace RealtimeDestruction.Core
             Cap = new CapScratch(allocator);
             Cap.BestFirstEars = true;
             SearchFirst = 0;
+            KeptIndexCount = 0;
             Parent = new NativeList<int>(64, allocator);
             Stamp = new NativeList<int>(64, allocator);
             Local = new NativeList<int>(64, allocator);

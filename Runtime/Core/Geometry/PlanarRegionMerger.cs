@@ -100,15 +100,17 @@ namespace RealtimeDestruction.Core
                 batch.Add(mesh);
                 return 0;
             }
-            int kept = MarkUsed(e.VertexCount, ref s);
+            int* old = mesh.Indices.GetUnsafePtr();
+            int kept = MarkUsed(e.VertexCount, old, ref s);
             int* remap = s.Remap.GetUnsafePtr();
             int stride = batch.Layout.Stride;
+            int leading = s.KeptIndexCount;
             var entry = new MeshBatchEntry
             {
                 VertexStart = batch.Positions.Length,
                 VertexCount = kept,
                 IndexStart = batch.Indices.Length,
-                IndexCount = s.NewIndices.Length,
+                IndexCount = leading + s.NewIndices.Length,
                 SubMeshStart = batch.SubMeshes.Length,
                 SubMeshCount = e.SubMeshCount,
             };
@@ -130,8 +132,10 @@ namespace RealtimeDestruction.Core
             }
             int* fresh = s.NewIndices.GetUnsafePtr();
             int* idx = batch.Indices.GetUnsafePtr() + entry.IndexStart;
-            for (int j = 0; j < entry.IndexCount; j++)
-                idx[j] = remap[fresh[j]];
+            for (int j = 0; j < leading; j++)
+                idx[j] = remap[old[j]];
+            for (int j = leading; j < entry.IndexCount; j++)
+                idx[j] = remap[fresh[j - leading]];
             int written = 0;
             for (int sm = 0; sm < e.SubMeshCount; sm++)
             {
@@ -219,6 +223,10 @@ namespace RealtimeDestruction.Core
             s.NewIndices.Clear();
             s.SubMeshCounts.Clear();
             s.CheckEdges.Clear();
+            // When the searched submesh is the last, the submeshes before it stay where they are (s.KeptIndexCount
+            // leading indices of the piece), not copied into s.NewIndices.
+            bool keepLeading = onlySubMesh >= 0 && onlySubMesh == subMeshCount - 1;
+            s.KeptIndexCount = 0;
             bool changed = false;
             for (int sm = 0; sm < subMeshCount; sm++)
             {
@@ -226,7 +234,10 @@ namespace RealtimeDestruction.Core
                 if (onlySubMesh >= 0 && sm != onlySubMesh)
                 {
                     // Not searched: its triangles as they are.
-                    s.NewIndices.AddRange(tri + ranges[sm].IndexStart, ranges[sm].IndexCount);
+                    if (keepLeading)
+                        s.KeptIndexCount += ranges[sm].IndexCount;
+                    else
+                        s.NewIndices.AddRange(tri + ranges[sm].IndexStart, ranges[sm].IndexCount);
                     s.SubMeshCounts.Add(ranges[sm].IndexCount);
                     continue;
                 }
@@ -259,13 +270,13 @@ namespace RealtimeDestruction.Core
             }
             if (!changed)
                 return false;
-            return NewEdgesPaired(ref s);
+            return NewEdgesPaired(tri, ref s);
         }
 
         // Whether every new edge (a diagonal, or a boundary edge spanning dropped points) is used by exactly two
         // triangles of the new piece, once each way, by position: a diagonal may not run where an edge of another
         // region already does.
-        static bool NewEdgesPaired(ref PlanarMergeScratch s)
+        static bool NewEdgesPaired(int* tri, ref PlanarMergeScratch s)
         {
             int* id = s.PositionId.GetUnsafePtr();
             ref var uses = ref s.Cap.FlipEdges;
@@ -290,6 +301,7 @@ namespace RealtimeDestruction.Core
             byte* vertexMark = s.VertexMark.GetUnsafePtr();
             for (int v = 0; v < vertexCount; v++)
                 vertexMark[v] = id[v] >= 0 ? mark[id[v]] : (byte)0;
+            CountUses(tri, s.KeptIndexCount, id, vertexMark, ref uses);
             CountUses(s.NewIndices.GetUnsafePtr(), s.NewIndices.Length, id, vertexMark, ref uses);
             for (int i = 0; i < checkCount; i++)
             {
@@ -317,13 +329,16 @@ namespace RealtimeDestruction.Core
                 }
         }
 
-        // s.Remap: for each of the piece's vertexCount vertices, its number among those s.NewIndices uses (in vertex
-        // order), or -1 when no new triangle uses it. Returns how many are used.
-        static int MarkUsed(int vertexCount, ref PlanarMergeScratch s)
+        // s.Remap: for each of the piece's vertexCount vertices, its number among those the new piece uses (the
+        // s.KeptIndexCount leading indices of tri, then s.NewIndices; in vertex order), or -1 when no new triangle
+        // uses it. Returns how many are used.
+        static int MarkUsed(int vertexCount, int* tri, ref PlanarMergeScratch s)
         {
             s.Remap.ResizeUninitialized(vertexCount);
             int* remap = s.Remap.GetUnsafePtr();
             UnsafeUtility.MemSet(remap, 0xFF, (long)vertexCount * sizeof(int));
+            for (int j = 0; j < s.KeptIndexCount; j++)
+                remap[tri[j]] = 0;
             int* fresh = s.NewIndices.GetUnsafePtr();
             int indexCount = s.NewIndices.Length;
             for (int j = 0; j < indexCount; j++)
@@ -339,10 +354,12 @@ namespace RealtimeDestruction.Core
         static void Rewrite(ref MeshBatch batch, ref MeshBatchEntry e, int vCursor, int iCursor, ref PlanarMergeScratch s)
         {
             int vertexCount = e.VertexCount;
-            int kept = MarkUsed(vertexCount, ref s);
+            int* old = batch.Indices.GetUnsafePtr() + e.IndexStart;
+            int kept = MarkUsed(vertexCount, old, ref s);
             int* remap = s.Remap.GetUnsafePtr();
             int* fresh = s.NewIndices.GetUnsafePtr();
-            int indexCount = s.NewIndices.Length;
+            int leading = s.KeptIndexCount;
+            int indexCount = leading + s.NewIndices.Length;
 
             float3* pos = batch.Positions.GetUnsafePtr();
             float* attr = batch.Attributes.GetUnsafePtr();
@@ -360,10 +377,13 @@ namespace RealtimeDestruction.Core
                     dest[j] = from[j];
             }
 
-            // The new indices are in scratch memory, so the piece's old ones may be overwritten freely.
+            // The leading indices move down (forward, each read before it is overwritten); the others are in scratch
+            // memory, so the piece's old ones may be overwritten freely.
             int* idx = batch.Indices.GetUnsafePtr() + iCursor;
-            for (int j = 0; j < indexCount; j++)
-                idx[j] = remap[fresh[j]];
+            for (int j = 0; j < leading; j++)
+                idx[j] = remap[old[j]];
+            for (int j = leading; j < indexCount; j++)
+                idx[j] = remap[fresh[j - leading]];
             int written = 0;
             for (int sm = 0; sm < e.SubMeshCount; sm++)
             {
