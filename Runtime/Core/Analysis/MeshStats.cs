@@ -164,7 +164,8 @@ namespace RealtimeDestruction.Core
 
         /// <summary>
         /// <see cref="AnalyzeEdgesExact"/>'s <see cref="EdgeReport.IsClosedAndOriented"/> without the rest of the
-        /// report: the same weld and edge tally, but no component or used-vertex count, so about a third less work.
+        /// report: the same weld and edge tally, but no component or used-vertex count, so about a third less work,
+        /// and the tally stops at the first edge not used once each way (an open mesh costs less still).
         /// </summary>
         internal static bool IsClosedAndOrientedExact(in MeshBuffers mesh, ref EdgeAnalysisScratch scratch)
         {
@@ -196,7 +197,9 @@ namespace RealtimeDestruction.Core
         }
 
         // Counts edge uses over welded ids (one per vertex, welded distinct) in scratch's lists, and with
-        // `components` the used vertices and the connected components too.
+        // `components` the used vertices and the connected components too. Without `components` only
+        // IsClosedAndOriented is asked for: the tally stops at the first edge that is not used once each way (a
+        // boundary, non-manifold or misoriented edge, counted), so the other counts may be short.
         static void CountEdges(int vertexCount, int* indices, int* ids, int welded, ref EdgeAnalysisScratch scratch,
             ref EdgeReport report, bool components)
         {
@@ -297,6 +300,8 @@ namespace RealtimeDestruction.Core
                         report.NonManifoldEdges++;
                     if (math.abs(n.x - n.y) > (total & 1))
                         report.MisorientedEdges++;
+                    if (!components && !(n.x == 1 && n.y == 1))
+                        return;
                 }
             }
 
