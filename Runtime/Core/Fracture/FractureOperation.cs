@@ -33,6 +33,7 @@ namespace RealtimeDestruction.Core
         FractureResult m_Gathered;
         NativeArray<int> m_Status;
         NativeArray<int> m_InputClosed;
+        NativeArray<int> m_InputPlanar;
         NativeArray<int> m_Sizes;
         JobHandle m_Handle;
         bool m_Pending;
@@ -184,7 +185,7 @@ namespace RealtimeDestruction.Core
             JobHandle closedHandle = default, allMass = default, reserved = default, gathered = default;
             try
             {
-                closedHandle = ScheduleRoot(input, clamped, dependsOn, schedule);
+                closedHandle = ScheduleRoot(input, clamped, dependsOn, schedule, generations > 0);
 
                 ScheduleGenerations(clamped, input.SubMeshes.Length, schedule);
 
@@ -201,8 +202,11 @@ namespace RealtimeDestruction.Core
         }
 
         // The start of every pattern's graph: the FractureRootJob (checks the input, writes its connected parts into
-        // slot 0; its handle in m_Handles[0]) and beside it the InputClosedJob, whose handle it returns.
-        JobHandle ScheduleRoot(in MeshBuffers input, in FractureSettings clamped, JobHandle dependsOn, bool schedule)
+        // slot 0; its handle in m_Handles[0]) and beside it the InputClosedJob, whose handle it returns. With
+        // checkPlanar (the plane generations), the InputPlanarJob runs beside the root too, before the closedness
+        // check, and m_Handles[0] waits for both: the first generation reads its answer.
+        JobHandle ScheduleRoot(in MeshBuffers input, in FractureSettings clamped, JobHandle dependsOn, bool schedule,
+            bool checkPlanar = false)
         {
             var root = new FractureRootJob
             {
@@ -216,8 +220,20 @@ namespace RealtimeDestruction.Core
                 Edges = m_RootEdgeScratch,
             };
             m_Handles[0] = ScheduleOrRun(root, dependsOn, schedule);
+            JobHandle closedAfter = dependsOn;
+            if (checkPlanar)
+            {
+                var planar = new InputPlanarJob
+                {
+                    Input = input,
+                    HasPlanarRegion = m_InputPlanar,
+                    Scratch = m_Workspaces[0].Merge,
+                };
+                closedAfter = ScheduleOrRun(planar, dependsOn, schedule);
+                m_Handles[0] = Combine(m_Handles[0], closedAfter, schedule);
+            }
             var closed = new InputClosedJob { Input = input, Closed = m_InputClosed, Scratch = m_EdgeScratch };
-            return ScheduleOrRun(closed, dependsOn, schedule);
+            return ScheduleOrRun(closed, closedAfter, schedule);
         }
 
         // After a Schedule threw while a graph was built: every job made so far is completed (the first handleCount
@@ -280,6 +296,8 @@ namespace RealtimeDestruction.Core
                         OutputPieces = m_Slots[slot].Pieces,
                         OutputBudget = m_Slots[slot].Budget,
                         Work = m_Workspaces[WorkspaceIndex(g, s)],
+                        InputPlanar = m_InputPlanar,
+                        RootNotes = m_Status,
                     };
                     m_Handles[slot] = ScheduleOrRun(job, m_Handles[parent], schedule);
                 }
@@ -422,6 +440,8 @@ namespace RealtimeDestruction.Core
                 m_Status = new NativeArray<int>(2, k_Allocator); // [0] the CutStatus, [1] the root's FractureNotes
             if (!m_InputClosed.IsCreated)
                 m_InputClosed = new NativeArray<int>(1, k_Allocator);
+            if (!m_InputPlanar.IsCreated)
+                m_InputPlanar = new NativeArray<int>(1, k_Allocator);
         }
 
         /// <summary>Waits for any running jobs and frees every buffer (not a result already handed over).</summary>
@@ -441,6 +461,7 @@ namespace RealtimeDestruction.Core
             if (m_Gathered.IsCreated) m_Gathered.Dispose();
             if (m_Status.IsCreated) m_Status.Dispose();
             if (m_InputClosed.IsCreated) m_InputClosed.Dispose();
+            if (m_InputPlanar.IsCreated) m_InputPlanar.Dispose();
             if (m_Sizes.IsCreated) m_Sizes.Dispose();
             DisposeVoronoi();
             m_Disposed = true;

@@ -178,6 +178,33 @@ namespace RealtimeDestruction.Core
             return false;
         }
 
+        /// <summary><see cref="HasPlanarRegion(in MeshBatch, int, int, ref PlanarMergeScratch)"/> of
+        /// <paramref name="mesh"/> (valid) as a batch's one piece, in any of its submeshes: the same answer as for
+        /// that piece with empty submeshes appended, excepting one of those.</summary>
+        public static bool HasPlanarRegion(in MeshBuffers mesh, ref PlanarMergeScratch s)
+        {
+            var source = new MeshBatch
+            {
+                Layout = mesh.Layout,
+                Positions = mesh.Positions,
+                Attributes = mesh.Attributes,
+                Indices = mesh.Indices,
+                SubMeshes = mesh.SubMeshes,
+            };
+            var e = new MeshBatchEntry
+            {
+                VertexCount = mesh.Positions.Length,
+                IndexCount = mesh.Indices.Length,
+                SubMeshCount = mesh.SubMeshes.Length,
+            };
+            if (!SubMeshesInOrder(source, e) || PlanarRegionFinder.FindRegions(source, e, -1, false, ref s) == 0)
+                return false;
+            for (int r = 0; r < s.Regions.Length; r++)
+                if (s.Regions.ElementAt(r).Valid)
+                    return true;
+            return false;
+        }
+
         // Fills s.NewIndices with the piece's new index buffer, submesh by submesh (s.SubMeshCounts); false when
         // nothing changes. The regions (of submesh onlySubMesh only, when it is >= 0) are found and checked once;
         // their triangles are written first with the shared points on straight runs dropped, and again without

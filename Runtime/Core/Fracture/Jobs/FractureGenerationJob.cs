@@ -33,6 +33,10 @@ namespace RealtimeDestruction.Core
         public NativeList<FracturePiece> OutputPieces;
         public NativeArray<int> OutputBudget;
         public FractureWorkspace Work;
+        // The InputPlanarJob's answer for the input as one piece, and the root's Status ([1]: its FractureNotes); the
+        // first generation reads them.
+        [ReadOnly] public NativeArray<int> InputPlanar;
+        [ReadOnly] public NativeArray<int> RootNotes;
 
         // The smallest volume a part of a closed cut may have (FractureSettings.MinPieceVolumeFraction of the input's).
         float m_VolumeFloor;
@@ -77,9 +81,12 @@ namespace RealtimeDestruction.Core
                 PieceSnap.SnapPieces(ref Output, ref OutputPieces, ref Work.Snap);
         }
 
-        // Whether a piece of the input (the root's) has a region the merge would take outside the caps' submesh.
+        // Whether a piece of the input (the root's) has a region the merge would take outside the caps' submesh. When
+        // the root's only piece is the input as it is (one part, not reoriented), the InputPlanarJob has answered.
         bool InputHasPlanarRegion()
         {
+            if (Parent.Count == 1 && ((FractureNotes)RootNotes[1] & FractureNotes.InputReoriented) == 0)
+                return InputPlanar[0] != 0;
             for (int k = 0; k < Parent.Count; k++)
                 if (PlanarRegionMerger.HasPlanarRegion(Parent, k, InteriorSubMesh, ref Work.Merge))
                     return true;
