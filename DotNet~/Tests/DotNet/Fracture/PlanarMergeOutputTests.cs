@@ -7,6 +7,7 @@ using RealtimeDestruction.Core;
 using RealtimeDestruction.Tests.Core.Fixtures;
 using RealtimeDestruction.Tests.Core.Fracture;
 using Unity.Collections;
+using Unity.Mathematics;
 
 namespace RealtimeDestruction.Tests.DotNet.Fracture
 {
@@ -65,9 +66,16 @@ namespace RealtimeDestruction.Tests.DotNet.Fracture
         [TestCase("icosphere-5", 0x7324E54DC5A0092Eul)]
         [TestCase("spot.obj", 0x6960B24D2158D4ABul)]
         [TestCase("stanford-bunny.obj", 0x80BB1B2C3AF174EBul)]
+        // rocker-arm: caps crossing caps of many directions; the box: flat faces of its own, so the merge searches every
+        // submesh (the input's planar check answers yes); the teapot: several parts, checked on the root's pieces.
+        [TestCase("rocker-arm.obj", 0xA2D296B75522E073ul)]
+        [TestCase("box", 0xF4B7573CB20F3288ul)]
+        [TestCase("teapot.obj", 0xD22A3EEEA60DD864ul)]
         public void BenchmarkFracture_GivesThePinnedPieces(string name, ulong expected)
         {
-            var mesh = name == "icosphere-5" ? IcosphereShape.Create(1f, 5, Allocator.Persistent) : TestMeshes.Load(name, Allocator.Persistent);
+            var mesh = name == "icosphere-5" ? IcosphereShape.Create(1f, 5, Allocator.Persistent)
+                : name == "box" ? BoxShape.Create(new float3(1f), Allocator.Persistent)
+                : TestMeshes.Load(name, Allocator.Persistent);
             try
             {
                 var settings = FractureInvariantTests.SettingsFor(mesh, 6, 1);
