@@ -276,6 +276,16 @@ namespace RealtimeDestruction.Core
         // generation g - 1, each after the job that wrote its parent slot (the root's for g = 1).
         void ScheduleGenerations(in FractureSettings clamped, int interiorSubMesh, bool schedule)
         {
+            // One job value, its fields set for each job before it is handed over (by value): a job is several
+            // kilobytes of container handles, and a fresh one per job would be cleared first each time.
+            var job = new FractureGenerationJob
+            {
+                Generation = 0,
+                InteriorSubMesh = interiorSubMesh,
+                Settings = clamped,
+                InputPlanar = m_InputPlanar,
+                RootNotes = m_Status,
+            };
             for (int g = 1; g <= clamped.Generations; g++)
             {
                 int jobs = 1 << (g - 1);
@@ -283,22 +293,15 @@ namespace RealtimeDestruction.Core
                 {
                     int parent = g == 1 ? 0 : SlotIndex(g - 1, s >> 1);
                     int slot = SlotIndex(g, s);
-                    var job = new FractureGenerationJob
-                    {
-                        Parent = m_Slots[parent].Meshes,
-                        ParentPieces = m_Slots[parent].Pieces,
-                        ParentBudget = m_Slots[parent].Budget,
-                        Share = g == 1 ? ParentShare.All : (s & 1) == 0 ? ParentShare.FirstHalf : ParentShare.SecondHalf,
-                        Generation = g,
-                        InteriorSubMesh = interiorSubMesh,
-                        Settings = clamped,
-                        Output = m_Slots[slot].Meshes,
-                        OutputPieces = m_Slots[slot].Pieces,
-                        OutputBudget = m_Slots[slot].Budget,
-                        Work = m_Workspaces[WorkspaceIndex(g, s)],
-                        InputPlanar = m_InputPlanar,
-                        RootNotes = m_Status,
-                    };
+                    job.Parent = m_Slots[parent].Meshes;
+                    job.ParentPieces = m_Slots[parent].Pieces;
+                    job.ParentBudget = m_Slots[parent].Budget;
+                    job.Share = g == 1 ? ParentShare.All : (s & 1) == 0 ? ParentShare.FirstHalf : ParentShare.SecondHalf;
+                    job.Generation = g;
+                    job.Output = m_Slots[slot].Meshes;
+                    job.OutputPieces = m_Slots[slot].Pieces;
+                    job.OutputBudget = m_Slots[slot].Budget;
+                    job.Work = m_Workspaces[WorkspaceIndex(g, s)];
                     m_Handles[slot] = ScheduleOrRun(job, m_Handles[parent], schedule);
                 }
             }
