@@ -9,8 +9,8 @@ namespace RealtimeDestruction.Core
     public struct CutOptions
     {
         /// <summary>
-        /// Vertices closer to the plane than this fraction of the mesh's size count as on the plane (they are
-        /// not moved). The size is the larger of the bounding box diagonal and the largest absolute
+        /// Vertices no farther from the plane than this fraction of the mesh's size (a distance of exactly the
+        /// tolerance included) count as on the plane (they are not moved). The size is the larger of the bounding box diagonal and the largest absolute
         /// coordinate, so meshes far from the origin keep a tolerance above float rounding. Default 1e-5.
         /// </summary>
         public float RelativeTolerance;
