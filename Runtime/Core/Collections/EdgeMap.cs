@@ -87,6 +87,23 @@ namespace RealtimeDestruction.Core
             }
         }
 
+        /// <summary>The value stored for <paramref name="key"/>, in place (valid until the next insertion, Reset or
+        /// Dispose), or null when it is absent: one probe to read and update it.</summary>
+        public int* ValueOf(ulong key)
+        {
+            ulong* keys = m_Keys.GetUnsafePtr();
+            int slot = Slot(key, m_Mask);
+            while (true)
+            {
+                ulong k = keys[slot];
+                if (k == key)
+                    return m_Values.GetUnsafePtr() + slot;
+                if (k == k_Empty)
+                    return null;
+                slot = (slot + 1) & m_Mask;
+            }
+        }
+
         public bool ContainsKey(ulong key) => TryGetValue(key, out _);
 
         /// <summary>Returns the value stored under <paramref name="key"/>, first storing

@@ -28,6 +28,8 @@ namespace RealtimeDestruction.Core
         // Per position id: 1 where a new edge ends; per piece vertex: the mark of its position.
         public NativeList<byte> PositionMark;
         public NativeList<byte> VertexMark;
+        // The piece's vertices before SearchFirst that have the position of a searched vertex (a position id).
+        public NativeList<int> SharedBefore;
         public PositionMap PositionIds;
         public int SearchFirst;
         public NativeList<PlanarRegion> Regions;
@@ -79,6 +81,7 @@ namespace RealtimeDestruction.Core
             PositionHolders = new NativeList<int2>(64, allocator);
             PositionMark = new NativeList<byte>(64, allocator);
             VertexMark = new NativeList<byte>(64, allocator);
+            SharedBefore = new NativeList<int>(64, allocator);
             PositionIds = new PositionMap(64, allocator);
             Regions = new NativeList<PlanarRegion>(16, allocator);
             Deferred = new NativeList<int>(16, allocator);
@@ -116,6 +119,7 @@ namespace RealtimeDestruction.Core
             PositionHolders.Dispose();
             PositionMark.Dispose();
             VertexMark.Dispose();
+            SharedBefore.Dispose();
             PositionIds.Dispose();
             Regions.Dispose();
             Deferred.Dispose();

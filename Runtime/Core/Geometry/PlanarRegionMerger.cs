@@ -322,11 +322,17 @@ namespace RealtimeDestruction.Core
                 mark[a] = 1;
                 mark[b] = 1;
             }
-            // The marks per vertex, so the pass over the triangles reads one byte per corner.
+            // The marks per vertex, so the pass over the triangles reads one byte per corner. Of the vertices before
+            // SearchFirst only those listed in SharedBefore have a position id.
             int vertexCount = s.PositionId.Length;
+            int first = s.SearchFirst;
             s.VertexMark.ResizeUninitialized(vertexCount);
             byte* vertexMark = s.VertexMark.GetUnsafePtr();
-            for (int v = 0; v < vertexCount; v++)
+            UnsafeUtility.MemClear(vertexMark, first);
+            int* shared = s.SharedBefore.GetUnsafePtr();
+            for (int i = 0; i < s.SharedBefore.Length; i++)
+                vertexMark[shared[i]] = mark[id[shared[i]]];
+            for (int v = first; v < vertexCount; v++)
                 vertexMark[v] = id[v] >= 0 ? mark[id[v]] : (byte)0;
             CountUses(tri, s.KeptIndexCount, id, vertexMark, ref uses);
             CountUses(s.NewIndices.GetUnsafePtr(), s.NewIndices.Length, id, vertexMark, ref uses);
@@ -350,9 +356,9 @@ namespace RealtimeDestruction.Core
                     if ((vertexMark[va] & vertexMark[vb]) == 0)
                         continue;
                     int a = id[va], b = id[vb];
-                    ulong key = EdgeMap.PairKey(a, b);
-                    if (uses.TryGetValue(key, out int count))
-                        uses.Set(key, count + (a < b ? 1 : 65536));
+                    int* count = uses.ValueOf(EdgeMap.PairKey(a, b));
+                    if (count != null)
+                        *count += a < b ? 1 : 65536;
                 }
         }
 

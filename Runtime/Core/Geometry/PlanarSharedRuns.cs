@@ -68,7 +68,8 @@ namespace RealtimeDestruction.Core
         // One id per distinct position of the piece's vertices from s.SearchFirst on (s.PositionId), with how many
         // vertices of the piece have it and the first two. A vertex before s.SearchFirst (not searched) gets the id
         // of its position when a searched vertex has it and -1 otherwise: only the searched vertices' positions are
-        // ever looked at (their holders and the new edges' ends), so hashing the others would be wasted.
+        // ever looked at (their holders and the new edges' ends), so hashing the others would be wasted. Those that get
+        // an id are listed in s.SharedBefore.
         public static void ComputePositionIds(float3* p, int vertexCount, ref PlanarMergeScratch s)
         {
             int first = s.SearchFirst;
@@ -77,6 +78,7 @@ namespace RealtimeDestruction.Core
             int* id = s.PositionId.GetUnsafePtr();
             s.PositionCount.Clear();
             s.PositionHolders.Clear();
+            s.SharedBefore.Clear();
             for (int v = first; v < vertexCount; v++)
             {
                 int k = s.PositionIds.GetOrAdd(p[v]);
@@ -93,7 +95,10 @@ namespace RealtimeDestruction.Core
                 int k = s.PositionIds.Find(p[v]);
                 id[v] = k;
                 if (k >= 0)
+                {
                     Hold(k, v, ref s);
+                    s.SharedBefore.Add(v);
+                }
             }
         }
 

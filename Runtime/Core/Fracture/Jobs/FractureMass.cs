@@ -8,12 +8,13 @@ namespace RealtimeDestruction.Core
     /// <summary>Per-piece measures used by the fracture jobs.</summary>
     internal static class FractureMass
     {
-        public static Aabb Bounds(in MeshBatch batch, int index)
+        public static unsafe Aabb Bounds(in MeshBatch batch, int index)
         {
             MeshBatchEntry e = batch.Entries[index];
             var bounds = Aabb.Empty;
-            for (int v = e.VertexStart; v < e.VertexStart + e.VertexCount; v++)
-                bounds.Encapsulate(batch.Positions[v]);
+            float3* p = batch.Positions.GetUnsafeReadOnlyPtr() + e.VertexStart;
+            for (int v = 0; v < e.VertexCount; v++)
+                bounds.Encapsulate(p[v]);
             return bounds;
         }
 
