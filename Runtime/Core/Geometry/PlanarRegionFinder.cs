@@ -95,16 +95,21 @@ namespace RealtimeDestruction.Core
             }
             for (int t = tFirst; t < tEnd; t++)
                 Union(parent, tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]);
-            // Every vertex of the searched triangles points at its root from here on.
-            for (int i = 3 * tFirst; i < 3 * tEnd; i++)
-                parent[tri[i]] = Find(parent, tri[i]);
-            // The searched triangles grouped by region (counting sort on the root, stable).
+            // The searched triangles grouped by region (counting sort on the root, stable). The counting pass also
+            // points every vertex of the searched triangles at its root, which it does from here on (a triangle's
+            // corners share one root).
             s.Order.ResizeUninitialized(searched);
             s.Remap.ResizeUninitialized(span + 1);
             int* start = s.Remap.GetUnsafePtr() - first;
             UnsafeUtility.MemClear(start + first, (long)(span + 1) * sizeof(int));
             for (int t = tFirst; t < tEnd; t++)
-                start[parent[tri[3 * t]] + 1]++;
+            {
+                int root = Find(parent, tri[3 * t]);
+                parent[tri[3 * t]] = root;
+                parent[tri[3 * t + 1]] = root;
+                parent[tri[3 * t + 2]] = root;
+                start[root + 1]++;
+            }
             for (int v = first; v < vertexCount; v++)
                 start[v + 1] += start[v];
             int* order = s.Order.GetUnsafePtr();
