@@ -1,5 +1,6 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/bool3.gen.cs (members used by the package only).
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -11,6 +12,7 @@ namespace Unity.Mathematics
         public bool y;
         public bool z;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool3(bool x, bool y, bool z)
         {
             this.x = x;
@@ -18,6 +20,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool3(bool x, bool2 yz)
         {
             this.x = x;
@@ -25,6 +28,7 @@ namespace Unity.Mathematics
             z = yz.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool3(bool2 xy, bool z)
         {
             x = xy.x;
@@ -32,6 +36,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool3(bool3 xyz)
         {
             x = xyz.x;
@@ -39,6 +44,7 @@ namespace Unity.Mathematics
             z = xyz.z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool3(bool v)
         {
             x = v;
@@ -46,30 +52,47 @@ namespace Unity.Mathematics
             z = v;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(bool3 lhs, bool3 rhs) { return new bool3(lhs.x == rhs.x, lhs.y == rhs.y, lhs.z == rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(bool3 lhs, bool rhs) { return new bool3(lhs.x == rhs, lhs.y == rhs, lhs.z == rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(bool lhs, bool3 rhs) { return new bool3(lhs == rhs.x, lhs == rhs.y, lhs == rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(bool3 lhs, bool3 rhs) { return new bool3(lhs.x != rhs.x, lhs.y != rhs.y, lhs.z != rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(bool3 lhs, bool rhs) { return new bool3(lhs.x != rhs, lhs.y != rhs, lhs.z != rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(bool lhs, bool3 rhs) { return new bool3(lhs != rhs.x, lhs != rhs.y, lhs != rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !(bool3 val) { return new bool3(!val.x, !val.y, !val.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator &(bool3 lhs, bool3 rhs) { return new bool3(lhs.x & rhs.x, lhs.y & rhs.y, lhs.z & rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator &(bool3 lhs, bool rhs) { return new bool3(lhs.x & rhs, lhs.y & rhs, lhs.z & rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator &(bool lhs, bool3 rhs) { return new bool3(lhs & rhs.x, lhs & rhs.y, lhs & rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator |(bool3 lhs, bool3 rhs) { return new bool3(lhs.x | rhs.x, lhs.y | rhs.y, lhs.z | rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator |(bool3 lhs, bool rhs) { return new bool3(lhs.x | rhs, lhs.y | rhs, lhs.z | rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator |(bool lhs, bool3 rhs) { return new bool3(lhs | rhs.x, lhs | rhs.y, lhs | rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(bool3 rhs) { return x == rhs.x && y == rhs.y && z == rhs.z; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is bool3 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("bool3({0}, {1}, {2})", x, y, z);
@@ -79,6 +102,7 @@ namespace Unity.Mathematics
     public static partial class math
     {
         // Needed by bool3.GetHashCode; same constants as the real math.hash(bool3).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static uint hash(bool3 v)
         {
             unchecked

@@ -1,5 +1,6 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/bool4.gen.cs (members used by the package only).
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -12,6 +13,7 @@ namespace Unity.Mathematics
         public bool z;
         public bool w;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool x, bool y, bool z, bool w)
         {
             this.x = x;
@@ -20,6 +22,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool x, bool y, bool2 zw)
         {
             this.x = x;
@@ -28,6 +31,7 @@ namespace Unity.Mathematics
             w = zw.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool x, bool2 yz, bool w)
         {
             this.x = x;
@@ -36,6 +40,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool x, bool3 yzw)
         {
             this.x = x;
@@ -44,6 +49,7 @@ namespace Unity.Mathematics
             w = yzw.z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool2 xy, bool z, bool w)
         {
             x = xy.x;
@@ -52,6 +58,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool2 xy, bool2 zw)
         {
             x = xy.x;
@@ -60,6 +67,7 @@ namespace Unity.Mathematics
             w = zw.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool3 xyz, bool w)
         {
             x = xyz.x;
@@ -68,6 +76,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool4 xyzw)
         {
             x = xyzw.x;
@@ -76,6 +85,7 @@ namespace Unity.Mathematics
             w = xyzw.w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool4(bool v)
         {
             x = v;
@@ -84,30 +94,47 @@ namespace Unity.Mathematics
             w = v;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator ==(bool4 lhs, bool4 rhs) { return new bool4(lhs.x == rhs.x, lhs.y == rhs.y, lhs.z == rhs.z, lhs.w == rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator ==(bool4 lhs, bool rhs) { return new bool4(lhs.x == rhs, lhs.y == rhs, lhs.z == rhs, lhs.w == rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator ==(bool lhs, bool4 rhs) { return new bool4(lhs == rhs.x, lhs == rhs.y, lhs == rhs.z, lhs == rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator !=(bool4 lhs, bool4 rhs) { return new bool4(lhs.x != rhs.x, lhs.y != rhs.y, lhs.z != rhs.z, lhs.w != rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator !=(bool4 lhs, bool rhs) { return new bool4(lhs.x != rhs, lhs.y != rhs, lhs.z != rhs, lhs.w != rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator !=(bool lhs, bool4 rhs) { return new bool4(lhs != rhs.x, lhs != rhs.y, lhs != rhs.z, lhs != rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator !(bool4 val) { return new bool4(!val.x, !val.y, !val.z, !val.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator &(bool4 lhs, bool4 rhs) { return new bool4(lhs.x & rhs.x, lhs.y & rhs.y, lhs.z & rhs.z, lhs.w & rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator &(bool4 lhs, bool rhs) { return new bool4(lhs.x & rhs, lhs.y & rhs, lhs.z & rhs, lhs.w & rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator &(bool lhs, bool4 rhs) { return new bool4(lhs & rhs.x, lhs & rhs.y, lhs & rhs.z, lhs & rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator |(bool4 lhs, bool4 rhs) { return new bool4(lhs.x | rhs.x, lhs.y | rhs.y, lhs.z | rhs.z, lhs.w | rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator |(bool4 lhs, bool rhs) { return new bool4(lhs.x | rhs, lhs.y | rhs, lhs.z | rhs, lhs.w | rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool4 operator |(bool lhs, bool4 rhs) { return new bool4(lhs | rhs.x, lhs | rhs.y, lhs | rhs.z, lhs | rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(bool4 rhs) { return x == rhs.x && y == rhs.y && z == rhs.z && w == rhs.w; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is bool4 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("bool4({0}, {1}, {2}, {3})", x, y, z, w);
@@ -117,6 +144,7 @@ namespace Unity.Mathematics
     public static partial class math
     {
         // Needed by bool4.GetHashCode; same constants as the real math.hash(bool4).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static uint hash(bool4 v)
         {
             unchecked

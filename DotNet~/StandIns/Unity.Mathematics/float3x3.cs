@@ -1,6 +1,7 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/float3x3.gen.cs and the float3x3 overloads of
 // src/Unity.Mathematics/matrix.gen.cs (mul) (members used by the package only).
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -19,6 +20,7 @@ namespace Unity.Mathematics
         public static readonly float3x3 zero;
 
         /// <summary>Constructs a matrix from three column vectors.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float3x3(float3 c0, float3 c1, float3 c2)
         {
             this.c0 = c0;
@@ -27,6 +29,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Constructs a matrix from 9 values given in row-major order (mRC = row R, column C).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float3x3(float m00, float m01, float m02,
                         float m10, float m11, float m12,
                         float m20, float m21, float m22)
@@ -36,31 +39,45 @@ namespace Unity.Mathematics
             c2 = new float3(m02, m12, m22);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator *(float3x3 lhs, float3x3 rhs) { return new float3x3(lhs.c0 * rhs.c0, lhs.c1 * rhs.c1, lhs.c2 * rhs.c2); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator *(float3x3 lhs, float rhs) { return new float3x3(lhs.c0 * rhs, lhs.c1 * rhs, lhs.c2 * rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator *(float lhs, float3x3 rhs) { return new float3x3(lhs * rhs.c0, lhs * rhs.c1, lhs * rhs.c2); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator +(float3x3 lhs, float3x3 rhs) { return new float3x3(lhs.c0 + rhs.c0, lhs.c1 + rhs.c1, lhs.c2 + rhs.c2); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator +(float3x3 lhs, float rhs) { return new float3x3(lhs.c0 + rhs, lhs.c1 + rhs, lhs.c2 + rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator +(float lhs, float3x3 rhs) { return new float3x3(lhs + rhs.c0, lhs + rhs.c1, lhs + rhs.c2); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator -(float3x3 lhs, float3x3 rhs) { return new float3x3(lhs.c0 - rhs.c0, lhs.c1 - rhs.c1, lhs.c2 - rhs.c2); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator -(float3x3 lhs, float rhs) { return new float3x3(lhs.c0 - rhs, lhs.c1 - rhs, lhs.c2 - rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 operator -(float lhs, float3x3 rhs) { return new float3x3(lhs - rhs.c0, lhs - rhs.c1, lhs - rhs.c2); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(float3x3 rhs) { return c0.Equals(rhs.c0) && c1.Equals(rhs.c1) && c2.Equals(rhs.c2); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is float3x3 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
         // Printed row by row, as the real one.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("float3x3({0}f, {1}f, {2}f,  {3}f, {4}f, {5}f,  {6}f, {7}f, {8}f)",
                 c0.x, c1.x, c2.x, c0.y, c1.y, c2.y, c0.z, c1.z, c2.z);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("float3x3({0}f, {1}f, {2}f,  {3}f, {4}f, {5}f,  {6}f, {7}f, {8}f)",
@@ -72,8 +89,10 @@ namespace Unity.Mathematics
 
     public static partial class math
     {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 float3x3(float3 c0, float3 c1, float3 c2) { return new float3x3(c0, c1, c2); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 float3x3(float m00, float m01, float m02,
                                         float m10, float m11, float m12,
                                         float m20, float m21, float m22)
@@ -82,18 +101,21 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Matrix times column vector: a.c0 * b.x + a.c1 * b.y + a.c2 * b.z.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3 mul(float3x3 a, float3 b)
         {
             return a.c0 * b.x + a.c1 * b.y + a.c2 * b.z;
         }
 
         /// <summary>Matrix product a * b; column j is mul(a, b.cj).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 mul(float3x3 a, float3x3 b)
         {
             return new float3x3(mul(a, b.c0), mul(a, b.c1), mul(a, b.c2));
         }
 
         /// <summary>Transpose: the columns of the result are the rows of v.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3x3 transpose(float3x3 v)
         {
             return new float3x3(new float3(v.c0.x, v.c1.x, v.c2.x),
@@ -102,6 +124,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Determinant by cofactor expansion along the first row, in the real evaluation order.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float determinant(float3x3 m)
         {
             float3 a = m.c0;
@@ -114,6 +137,7 @@ namespace Unity.Mathematics
         }
 
         // Needed by float3x3.GetHashCode; same constants as the real math.hash(float3x3).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static uint hash(float3x3 v)
         {
             unchecked

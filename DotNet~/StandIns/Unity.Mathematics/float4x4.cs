@@ -3,6 +3,7 @@
 // conversion TRS uses) and the float4x4 overloads of src/Unity.Mathematics/matrix.gen.cs (mul)
 // (members used by the package only).
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -23,6 +24,7 @@ namespace Unity.Mathematics
             new float4(0.0f, 0.0f, 0.0f, 1.0f));
 
         /// <summary>Constructs a matrix from four column vectors.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float4x4(float4 c0, float4 c1, float4 c2, float4 c3)
         {
             this.c0 = c0;
@@ -32,6 +34,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Translation, then rotation, then scale composed as T * R * S (columns of R scaled by scale).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4x4 TRS(float3 translation, quaternion rotation, float3 scale)
         {
             float3 r0, r1, r2;
@@ -43,6 +46,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Translation matrix: identity with vector in the last column.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4x4 Translate(float3 vector)
         {
             return new float4x4(new float4(1.0f, 0.0f, 0.0f, 0.0f),
@@ -52,6 +56,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Non-uniform scale matrix diag(scales.x, scales.y, scales.z, 1).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4x4 Scale(float3 scales)
         {
             return new float4x4(new float4(scales.x, 0.0f, 0.0f, 0.0f),
@@ -65,6 +70,7 @@ namespace Unity.Mathematics
         //   c1 = v2.z * (-v.w, -v.z,  v.y) - v2.x * (-v.y,  v.x, -v.w) + (0, 1, 0)
         //   c2 = v2.x * ( v.z, -v.w, -v.x) - v2.y * (-v.w, -v.z,  v.y) + (0, 0, 1)
         // (the real one flips signs by xor of the sign bit, which is exactly float negation).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static void RotationColumns(quaternion q, out float3 r0, out float3 r1, out float3 r2)
         {
             float4 v = q.value;
@@ -77,19 +83,24 @@ namespace Unity.Mathematics
             r2 = v2.x * zwx - v2.y * wzy + new float3(0.0f, 0.0f, 1.0f);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(float4x4 rhs) { return c0.Equals(rhs.c0) && c1.Equals(rhs.c1) && c2.Equals(rhs.c2) && c3.Equals(rhs.c3); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is float4x4 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
         // Printed row by row, as the real one.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("float4x4({0}f, {1}f, {2}f, {3}f,  {4}f, {5}f, {6}f, {7}f,  {8}f, {9}f, {10}f, {11}f,  {12}f, {13}f, {14}f, {15}f)",
                 c0.x, c1.x, c2.x, c3.x, c0.y, c1.y, c2.y, c3.y, c0.z, c1.z, c2.z, c3.z, c0.w, c1.w, c2.w, c3.w);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("float4x4({0}f, {1}f, {2}f, {3}f,  {4}f, {5}f, {6}f, {7}f,  {8}f, {9}f, {10}f, {11}f,  {12}f, {13}f, {14}f, {15}f)",
@@ -103,24 +114,28 @@ namespace Unity.Mathematics
     public static partial class math
     {
         /// <summary>Matrix times column vector: a.c0 * b.x + a.c1 * b.y + a.c2 * b.z + a.c3 * b.w.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4 mul(float4x4 a, float4 b)
         {
             return a.c0 * b.x + a.c1 * b.y + a.c2 * b.z + a.c3 * b.w;
         }
 
         /// <summary>Matrix product a * b; column j is mul(a, b.cj).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4x4 mul(float4x4 a, float4x4 b)
         {
             return new float4x4(mul(a, b.c0), mul(a, b.c1), mul(a, b.c2), mul(a, b.c3));
         }
 
         /// <summary>Applies the upper 3x3 of a to direction b (no translation).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3 rotate(float4x4 a, float3 b)
         {
             return (a.c0 * b.x + a.c1 * b.y + a.c2 * b.z).xyz;
         }
 
         /// <summary>Applies a to point b (w = 1).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3 transform(float4x4 a, float3 b)
         {
             return (a.c0 * b.x + a.c1 * b.y + a.c2 * b.z + a.c3).xyz;
@@ -130,6 +145,7 @@ namespace Unity.Mathematics
         /// General 4x4 inverse. Evaluates the same cofactor products, in the same order and with the same
         /// pairing of terms, as the real SIMD-style implementation so that results are bit-identical.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float4x4 inverse(float4x4 m)
         {
             // Component selectors for Pick: 0..3 = x..w of the first argument, 4..7 = x..w of the second.
@@ -184,17 +200,20 @@ namespace Unity.Mathematics
             return new float4x4(cof0 * invDet, cof1 * invDet, cof2 * invDet, cof3 * invDet);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static float4 Pick(float4 a, float4 b, int i0, int i1, int i2, int i3)
         {
             return new float4(PickOne(a, b, i0), PickOne(a, b, i1), PickOne(a, b, i2), PickOne(a, b, i3));
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static float PickOne(float4 a, float4 b, int i)
         {
             return i < 4 ? a[i] : b[i - 4];
         }
 
         // Needed by float4x4.GetHashCode; same constants as the real math.hash(float4x4).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static uint hash(float4x4 v)
         {
             unchecked
@@ -207,6 +226,7 @@ namespace Unity.Mathematics
             }
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static uint hash_dot4(float4 v, uint a, uint b, uint c, uint d)
         {
             unchecked { return asuint(v.x) * a + asuint(v.y) * b + asuint(v.z) * c + asuint(v.w) * d; }

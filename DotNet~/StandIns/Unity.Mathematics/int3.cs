@@ -1,6 +1,7 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/int3.gen.cs (members used by the package only).
 // GetHashCode is math.hash(this) with the real constants; ToString formats as the real one.
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -12,6 +13,7 @@ namespace Unity.Mathematics
         public int y;
         public int z;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int3(int x, int y, int z)
         {
             this.x = x;
@@ -19,6 +21,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int3(int x, int2 yz)
         {
             this.x = x;
@@ -26,6 +29,7 @@ namespace Unity.Mathematics
             z = yz.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int3(int2 xy, int z)
         {
             x = xy.x;
@@ -33,6 +37,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int3(int3 xyz)
         {
             x = xyz.x;
@@ -40,6 +45,7 @@ namespace Unity.Mathematics
             z = xyz.z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int3(int v)
         {
             x = v;
@@ -47,37 +53,57 @@ namespace Unity.Mathematics
             z = v;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator *(int3 lhs, int3 rhs) { return new int3(lhs.x * rhs.x, lhs.y * rhs.y, lhs.z * rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator *(int3 lhs, int rhs) { return new int3(lhs.x * rhs, lhs.y * rhs, lhs.z * rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator *(int lhs, int3 rhs) { return new int3(lhs * rhs.x, lhs * rhs.y, lhs * rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator +(int3 lhs, int3 rhs) { return new int3(lhs.x + rhs.x, lhs.y + rhs.y, lhs.z + rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator +(int3 lhs, int rhs) { return new int3(lhs.x + rhs, lhs.y + rhs, lhs.z + rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator +(int lhs, int3 rhs) { return new int3(lhs + rhs.x, lhs + rhs.y, lhs + rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator -(int3 lhs, int3 rhs) { return new int3(lhs.x - rhs.x, lhs.y - rhs.y, lhs.z - rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator -(int3 lhs, int rhs) { return new int3(lhs.x - rhs, lhs.y - rhs, lhs.z - rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 operator -(int lhs, int3 rhs) { return new int3(lhs - rhs.x, lhs - rhs.y, lhs - rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(int3 lhs, int3 rhs) { return new bool3(lhs.x == rhs.x, lhs.y == rhs.y, lhs.z == rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(int3 lhs, int rhs) { return new bool3(lhs.x == rhs, lhs.y == rhs, lhs.z == rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator ==(int lhs, int3 rhs) { return new bool3(lhs == rhs.x, lhs == rhs.y, lhs == rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(int3 lhs, int3 rhs) { return new bool3(lhs.x != rhs.x, lhs.y != rhs.y, lhs.z != rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(int3 lhs, int rhs) { return new bool3(lhs.x != rhs, lhs.y != rhs, lhs.z != rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool3 operator !=(int lhs, int3 rhs) { return new bool3(lhs != rhs.x, lhs != rhs.y, lhs != rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(int3 rhs) { return x == rhs.x && y == rhs.y && z == rhs.z; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is int3 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("int3({0}, {1}, {2})", x, y, z);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("int3({0}, {1}, {2})", x.ToString(format, formatProvider), y.ToString(format, formatProvider), z.ToString(format, formatProvider));
@@ -86,13 +112,19 @@ namespace Unity.Mathematics
 
     public static partial class math
     {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 int3(int x, int y, int z) { return new int3(x, y, z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 int3(int x, int2 yz) { return new int3(x, yz); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 int3(int2 xy, int z) { return new int3(xy, z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 int3(int3 xyz) { return new int3(xyz); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static int3 int3(int v) { return new int3(v); }
 
         // Needed by int3.GetHashCode; same constants as the real math.hash(int3).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static uint hash(int3 v)
         {
             unchecked

@@ -1,5 +1,6 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/quaternion.cs (members used by the package only).
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -13,6 +14,7 @@ namespace Unity.Mathematics
         /// <summary>The identity rotation (0, 0, 0, 1).</summary>
         public static readonly quaternion identity = new quaternion(0.0f, 0.0f, 0.0f, 1.0f);
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public quaternion(float x, float y, float z, float w)
         {
             value.x = x;
@@ -21,12 +23,14 @@ namespace Unity.Mathematics
             value.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public quaternion(float4 value)
         {
             this.value = value;
         }
 
         /// <summary>Rotation of angle radians about a unit axis: (axis * sin(angle/2), cos(angle/2)).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion AxisAngle(float3 axis, float angle)
         {
             float sina, cosa;
@@ -35,6 +39,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Rotation from Euler angles (radians) applied in the given extrinsic order (default ZXY).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion Euler(float3 xyz, math.RotationOrder order = math.RotationOrder.ZXY)
         {
             // Each order of the real EulerXYZ..EulerZYX is the same product
@@ -52,6 +57,7 @@ namespace Unity.Mathematics
             }
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static quaternion EulerWithSigns(float3 xyz, float sx, float sy, float sz, float sw)
         {
             float3 h = 0.5f * xyz;
@@ -68,6 +74,7 @@ namespace Unity.Mathematics
         /// Rotation whose forward (z) is forward and whose up lies in the forward/up plane. Falls back to identity
         /// when the inputs are degenerate (squared lengths outside (1e-35, 1e35) or not finite), as the real one.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion LookRotationSafe(float3 forward, float3 up)
         {
             float forwardLengthSq = math.dot(forward, forward);
@@ -92,6 +99,7 @@ namespace Unity.Mathematics
         // The real quaternion(float3x3) constructor (columns u, v, w), written out component by component:
         // the same additions, the same sign flips (by xor of the sign bit) and the same branch-free
         // component reorderings, followed by normalize(float4).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static float4 FromRotationColumns(float3 u, float3 v, float3 w)
         {
             const uint S = 0x80000000u;
@@ -124,21 +132,26 @@ namespace Unity.Mathematics
             return math.normalize(q);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(quaternion x)
         {
             return value.x == x.value.x && value.y == x.value.y && value.z == x.value.z && value.w == x.value.w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object x) { return x is quaternion other && Equals(other); }
 
         // Real: math.hash(q) = math.hash(q.value).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(value); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("quaternion({0}f, {1}f, {2}f, {3}f)", value.x, value.y, value.z, value.w);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("quaternion({0}f, {1}f, {2}f, {3}f)",
@@ -149,13 +162,16 @@ namespace Unity.Mathematics
 
     public static partial class math
     {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion quaternion(float x, float y, float z, float w) { return new quaternion(x, y, z, w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion quaternion(float4 value) { return new quaternion(value); }
 
         /// <summary>
         /// Inverse: the conjugate scaled by 1 / dot(q, q), as the real one computes it: rcp(dot) times each component,
         /// then times the sign vector (-1, -1, -1, 1) (a multiplication, not a negation: the two differ for NaN).
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion inverse(quaternion q)
         {
             float4 x = q.value;
@@ -167,6 +183,7 @@ namespace Unity.Mathematics
         /// Hamilton product a * b (apply b, then a), with the real one's operations in its order:
         /// a.wwww * b + (a.xyzx * b.wwwx + a.yzxy * b.zxyy) * (1, 1, 1, -1) - a.zxyz * b.yzxz.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static quaternion mul(quaternion a, quaternion b)
         {
             float4 p = a.value;
@@ -179,6 +196,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Rotates v by q: t = 2 * cross(q.xyz, v); v + q.w * t + cross(q.xyz, t).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3 mul(quaternion q, float3 v)
         {
             float3 u = q.value.xyz;
@@ -187,6 +205,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Rotates v by q (same definition as mul(quaternion, float3)).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float3 rotate(quaternion q, float3 v)
         {
             float3 u = q.value.xyz;

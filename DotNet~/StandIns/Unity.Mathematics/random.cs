@@ -2,6 +2,7 @@
 // The generator must match the real one bit for bit: a seed gives the same fracture in Unity and here.
 using System;
 using System.Diagnostics;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -16,6 +17,7 @@ namespace Unity.Mathematics
         public uint state;
 
         /// <summary>Seeds the generator (seed must be non-zero) and advances it once.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Random(uint seed)
         {
             state = seed;
@@ -27,12 +29,14 @@ namespace Unity.Mathematics
         /// Creates a generator seeded from a hashed index (index must not be uint.MaxValue): the seed is the
         /// Wang hash of index + 62, so that uint.MaxValue is the one index hashing to the forbidden seed 0.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Random CreateFromIndex(uint index)
         {
             CheckIndexForHash(index);
             return new Random(WangHash(unchecked(index + 62u)));
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static uint WangHash(uint n)
         {
             unchecked
@@ -47,6 +51,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Re-seeds the generator and advances it once (a zero seed throws on that advance).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public void InitState(uint seed = 0x6E624EB7u)
         {
             state = seed;
@@ -54,12 +59,14 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Uniform uint in [0, 4294967294]: the drawn state minus one.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint NextUInt()
         {
             return unchecked(NextState() - 1u);
         }
 
         /// <summary>Uniform int in [min, max): the high 32 bits of state * (max - min), plus min.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public int NextInt(int min, int max)
         {
             CheckNextIntMinMax(min, max);
@@ -71,12 +78,14 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Uniform float in [0, 1): 23 high state bits as the mantissa of a float in [1, 2), minus 1.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float NextFloat()
         {
             return ToUnitFloat(NextState());
         }
 
         /// <summary>Uniform float2 in [0, 1) per component (x drawn first).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float2 NextFloat2()
         {
             uint sx = NextState();
@@ -85,6 +94,7 @@ namespace Unity.Mathematics
         }
 
         /// <summary>Uniform float3 in [0, 1) per component (x drawn first).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float3 NextFloat3()
         {
             uint sx = NextState();
@@ -94,15 +104,19 @@ namespace Unity.Mathematics
         }
 
         /// <summary>NextFloat() * (max - min) + min.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float NextFloat(float min, float max) { return NextFloat() * (max - min) + min; }
 
         /// <summary>NextFloat2() * (max - min) + min.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float2 NextFloat2(float2 min, float2 max) { return NextFloat2() * (max - min) + min; }
 
         /// <summary>NextFloat3() * (max - min) + min.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float3 NextFloat3(float3 min, float3 max) { return NextFloat3() * (max - min) + min; }
 
         /// <summary>Unit 2D direction at angle NextFloat() * PI * 2: (cos, sin).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float2 NextFloat2Direction()
         {
             float angle = NextFloat() * math.PI * 2.0f;
@@ -114,6 +128,7 @@ namespace Unity.Mathematics
         /// <summary>
         /// Uniform unit 3D direction: z uniform in [-1, 1), azimuth uniform in [0, 2 PI), from one NextFloat2().
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public float3 NextFloat3Direction()
         {
             float2 rnd = NextFloat2();
@@ -125,12 +140,14 @@ namespace Unity.Mathematics
             return new float3(c * r, s * r, z);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static float ToUnitFloat(uint bits)
         {
             return math.asfloat(0x3f800000u | (bits >> 9)) - 1.0f;
         }
 
         // Returns the current state, then advances it by one xorshift step.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private uint NextState()
         {
             CheckState();
@@ -142,6 +159,7 @@ namespace Unity.Mathematics
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private void CheckInitState()
         {
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
@@ -151,6 +169,7 @@ namespace Unity.Mathematics
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private static void CheckIndexForHash(uint index)
         {
             if (index == uint.MaxValue)
@@ -158,6 +177,7 @@ namespace Unity.Mathematics
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private void CheckState()
         {
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
@@ -167,6 +187,7 @@ namespace Unity.Mathematics
         }
 
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private void CheckNextIntMinMax(int min, int max)
         {
 #if ENABLE_UNITY_COLLECTIONS_CHECKS

@@ -1,6 +1,7 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/uint3.gen.cs (members used by the package only).
 // GetHashCode is math.hash(this) with the real constants; ToString formats as the real one.
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -12,6 +13,7 @@ namespace Unity.Mathematics
         public uint y;
         public uint z;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint3(uint x, uint y, uint z)
         {
             this.x = x;
@@ -19,6 +21,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint3(uint x, uint2 yz)
         {
             this.x = x;
@@ -26,6 +29,7 @@ namespace Unity.Mathematics
             z = yz.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint3(uint2 xy, uint z)
         {
             x = xy.x;
@@ -33,6 +37,7 @@ namespace Unity.Mathematics
             this.z = z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint3(uint3 xyz)
         {
             x = xyz.x;
@@ -40,6 +45,7 @@ namespace Unity.Mathematics
             z = xyz.z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint3(uint v)
         {
             x = v;
@@ -47,29 +53,43 @@ namespace Unity.Mathematics
             z = v;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator *(uint3 lhs, uint3 rhs) { return new uint3(lhs.x * rhs.x, lhs.y * rhs.y, lhs.z * rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator *(uint3 lhs, uint rhs) { return new uint3(lhs.x * rhs, lhs.y * rhs, lhs.z * rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator *(uint lhs, uint3 rhs) { return new uint3(lhs * rhs.x, lhs * rhs.y, lhs * rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator +(uint3 lhs, uint3 rhs) { return new uint3(lhs.x + rhs.x, lhs.y + rhs.y, lhs.z + rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator +(uint3 lhs, uint rhs) { return new uint3(lhs.x + rhs, lhs.y + rhs, lhs.z + rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator +(uint lhs, uint3 rhs) { return new uint3(lhs + rhs.x, lhs + rhs.y, lhs + rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator ^(uint3 lhs, uint3 rhs) { return new uint3(lhs.x ^ rhs.x, lhs.y ^ rhs.y, lhs.z ^ rhs.z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator ^(uint3 lhs, uint rhs) { return new uint3(lhs.x ^ rhs, lhs.y ^ rhs, lhs.z ^ rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 operator ^(uint lhs, uint3 rhs) { return new uint3(lhs ^ rhs.x, lhs ^ rhs.y, lhs ^ rhs.z); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(uint3 rhs) { return x == rhs.x && y == rhs.y && z == rhs.z; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is uint3 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("uint3({0}, {1}, {2})", x, y, z);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("uint3({0}, {1}, {2})", x.ToString(format, formatProvider), y.ToString(format, formatProvider), z.ToString(format, formatProvider));
@@ -78,13 +98,19 @@ namespace Unity.Mathematics
 
     public static partial class math
     {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 uint3(uint x, uint y, uint z) { return new uint3(x, y, z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 uint3(uint x, uint2 yz) { return new uint3(x, yz); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 uint3(uint2 xy, uint z) { return new uint3(xy, z); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 uint3(uint3 xyz) { return new uint3(xyz); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint3 uint3(uint v) { return new uint3(v); }
 
         /// <summary>Hash of a uint3: csum(v * uint3(0xCD266C89u, 0xF1852A33u, 0x77E35E77u)) + 0x863E3729u.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint hash(uint3 v)
         {
             unchecked

@@ -1,6 +1,7 @@
 // Mirrors Unity.Mathematics src/Unity.Mathematics/uint4.gen.cs (members used by the package only).
 // GetHashCode is math.hash(this) with the real constants; ToString formats as the real one.
 using System;
+using System.Runtime.CompilerServices;
 
 namespace Unity.Mathematics
 {
@@ -13,6 +14,7 @@ namespace Unity.Mathematics
         public uint z;
         public uint w;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint x, uint y, uint z, uint w)
         {
             this.x = x;
@@ -21,6 +23,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint x, uint y, uint2 zw)
         {
             this.x = x;
@@ -29,6 +32,7 @@ namespace Unity.Mathematics
             w = zw.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint x, uint2 yz, uint w)
         {
             this.x = x;
@@ -37,6 +41,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint x, uint3 yzw)
         {
             this.x = x;
@@ -45,6 +50,7 @@ namespace Unity.Mathematics
             w = yzw.z;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint2 xy, uint z, uint w)
         {
             x = xy.x;
@@ -53,6 +59,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint2 xy, uint2 zw)
         {
             x = xy.x;
@@ -61,6 +68,7 @@ namespace Unity.Mathematics
             w = zw.y;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint3 xyz, uint w)
         {
             x = xyz.x;
@@ -69,6 +77,7 @@ namespace Unity.Mathematics
             this.w = w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint4 xyzw)
         {
             x = xyzw.x;
@@ -77,6 +86,7 @@ namespace Unity.Mathematics
             w = xyzw.w;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public uint4(uint v)
         {
             x = v;
@@ -85,29 +95,43 @@ namespace Unity.Mathematics
             w = v;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator *(uint4 lhs, uint4 rhs) { return new uint4(lhs.x * rhs.x, lhs.y * rhs.y, lhs.z * rhs.z, lhs.w * rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator *(uint4 lhs, uint rhs) { return new uint4(lhs.x * rhs, lhs.y * rhs, lhs.z * rhs, lhs.w * rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator *(uint lhs, uint4 rhs) { return new uint4(lhs * rhs.x, lhs * rhs.y, lhs * rhs.z, lhs * rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator +(uint4 lhs, uint4 rhs) { return new uint4(lhs.x + rhs.x, lhs.y + rhs.y, lhs.z + rhs.z, lhs.w + rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator +(uint4 lhs, uint rhs) { return new uint4(lhs.x + rhs, lhs.y + rhs, lhs.z + rhs, lhs.w + rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator +(uint lhs, uint4 rhs) { return new uint4(lhs + rhs.x, lhs + rhs.y, lhs + rhs.z, lhs + rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator ^(uint4 lhs, uint4 rhs) { return new uint4(lhs.x ^ rhs.x, lhs.y ^ rhs.y, lhs.z ^ rhs.z, lhs.w ^ rhs.w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator ^(uint4 lhs, uint rhs) { return new uint4(lhs.x ^ rhs, lhs.y ^ rhs, lhs.z ^ rhs, lhs.w ^ rhs); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 operator ^(uint lhs, uint4 rhs) { return new uint4(lhs ^ rhs.x, lhs ^ rhs.y, lhs ^ rhs.z, lhs ^ rhs.w); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public bool Equals(uint4 rhs) { return x == rhs.x && y == rhs.y && z == rhs.z && w == rhs.w; }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override bool Equals(object o) { return o is uint4 other && Equals(other); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override int GetHashCode() { return (int)math.hash(this); }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public override string ToString()
         {
             return string.Format("uint4({0}, {1}, {2}, {3})", x, y, z, w);
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public string ToString(string format, IFormatProvider formatProvider)
         {
             return string.Format("uint4({0}, {1}, {2}, {3})", x.ToString(format, formatProvider), y.ToString(format, formatProvider), z.ToString(format, formatProvider), w.ToString(format, formatProvider));
@@ -116,17 +140,27 @@ namespace Unity.Mathematics
 
     public static partial class math
     {
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint x, uint y, uint z, uint w) { return new uint4(x, y, z, w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint x, uint y, uint2 zw) { return new uint4(x, y, zw); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint x, uint2 yz, uint w) { return new uint4(x, yz, w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint x, uint3 yzw) { return new uint4(x, yzw); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint2 xy, uint z, uint w) { return new uint4(xy, z, w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint2 xy, uint2 zw) { return new uint4(xy, zw); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint3 xyz, uint w) { return new uint4(xyz, w); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint4 xyzw) { return new uint4(xyzw); }
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint4 uint4(uint v) { return new uint4(v); }
 
         /// <summary>Hash of a uint4: csum(v * uint4(0xB492BF15u, 0xD37220E3u, 0x7AA2C2BDu, 0xE16BC89Du)) + 0x7AA07CD3u.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static uint hash(uint4 v)
         {
             unchecked
