@@ -96,17 +96,20 @@ namespace RealtimeDestruction.Core
             Candidates(grid, entry.IndexStart / 3, entry.IndexCount / 3, boxMin, boxMax, slack.x, ref s);
             // The edge x plane points: sized for about one per candidate triangle, so the map rarely grows.
             s.PointKeys.Reset(math.max(256, s.Candidates.Length));
+            var sides = new VertexSides(mesh, ref s);
             // The piece's triangles the cell keeps as they are: all of them, and the piece is whole in the cell.
             int unchanged = 0;
             for (int sub = 0; sub < mesh.SubMeshCount; sub++)
             {
                 SubMeshRange range = mesh.SubMeshes[sub];
                 int end = range.IndexStart + range.IndexCount;
+                int* candidates = s.Candidates.GetUnsafePtr();
+                int candidateCount = s.Candidates.Length;
                 // The candidates ascend: those of this submesh are one run of them (none for an empty one, as the
                 // root pieces' interior submesh).
-                for (int n = range.IndexCount > 0 ? 0 : s.Candidates.Length; n < s.Candidates.Length; n++)
+                for (int n = range.IndexCount > 0 ? 0 : candidateCount; n < candidateCount; n++)
                 {
-                    int i = 3 * s.Candidates[n];
+                    int i = 3 * candidates[n];
                     if (i < range.IndexStart)
                         continue;
                     if (i >= end)
@@ -116,23 +119,26 @@ namespace RealtimeDestruction.Core
                     float3 lo = math.min(pa, math.min(pb, pc)), hi = math.max(pa, math.max(pb, pc));
                     if (math.any(hi < boxMin) || math.any(lo > boxMax))
                         continue;
-                    if (!Classify(mesh, a, ref s) || !Classify(mesh, b, ref s) || !Classify(mesh, c, ref s))
+                    if (!sides.Classify(a) || !sides.Classify(b) || !sides.Classify(c))
                         return Failed;
-                    if ((s.VertexOut[a] & s.VertexOut[b] & s.VertexOut[c]) != 0)
+                    if ((sides.Out[a] & sides.Out[b] & sides.Out[c]) != 0)
                         continue;
-                    ulong crossing = ~(s.VertexIn[a] & s.VertexIn[b] & s.VertexIn[c]) & all;
+                    ulong crossing = ~(sides.In[a] & sides.In[b] & sides.In[c]) & all;
+                    if (crossing == 0)
+                    {
+                        // Inside every plane: the input vertices go to the output as they are, without surface points
+                        // (a point is made for a vertex only when a clipped triangle uses it, and takes its output
+                        // vertex then).
+                        unchanged++;
+                        AddTriangle(KeptVertex(mesh, a, sides, ref output, ref s), KeptVertex(mesh, b, sides, ref output, ref s),
+                            KeptVertex(mesh, c, sides, ref output, ref s), ref output);
+                        continue;
+                    }
                     s.Crossing.Clear();
                     for (int j = 0; crossing != 0; j++, crossing >>= 1)
                         if ((crossing & 1UL) != 0)
                             s.Crossing.Add(s.Active[j]);
                     int va = VertexPoint(mesh, a, ref s), vb = VertexPoint(mesh, b, ref s), vc = VertexPoint(mesh, c, ref s);
-                    if (s.Crossing.Length == 0)
-                    {
-                        unchanged++;
-                        AddTriangle(OutVertex(va, ref output, ref s), OutVertex(vb, ref output, ref s),
-                            OutVertex(vc, ref output, ref s), ref output);
-                        continue;
-                    }
                     s.Ring.Clear();
                     s.RingTag.Clear();
                     s.Ring.Add(va);
@@ -289,6 +295,7 @@ namespace RealtimeDestruction.Core
                 s.VertexIn.ResizeUninitialized(vertexCount);
                 s.VertexOut.ResizeUninitialized(vertexCount);
                 s.VertexPointId.ResizeUninitialized(vertexCount);
+                s.VertexOutput.ResizeUninitialized(vertexCount);
                 for (int v = had; v < vertexCount; v++)
                     s.VertexStamp[v] = 0;
             }
@@ -301,34 +308,77 @@ namespace RealtimeDestruction.Core
             s.Stamp[0] = s.Stamp[0] + 1;
         }
 
-        // Vertex v's sides of the active planes (bit j of VertexIn: inside plane Active[j], of VertexOut: outside), once
-        // per call; false when it lies exactly on one.
-        static bool Classify(in MeshSource mesh, int v, ref VoronoiLocalScratch s)
+        // Input vertex v's output vertex for a triangle kept as it is: its surface point's when it has one, else the
+        // vertex copied as it is (once per call).
+        static int KeptVertex(in MeshSource mesh, int v, in VertexSides sides, ref MeshBuffers output, ref VoronoiLocalScratch s)
         {
-            int stamp = s.Stamp[0];
-            if (s.VertexStamp[v] == stamp)
-                return true;
-            float3 p = mesh.Positions[v];
-            ulong inside = 0, outside = 0;
-            float4* planes = s.Planes.GetUnsafePtr();
-            float* keep = s.Keep.GetUnsafePtr();
-            int* active = s.Active.GetUnsafePtr();
-            for (int j = 0; j < s.Active.Length; j++)
+            int o = sides.OutputOf[v];
+            if (o >= 0)
+                return o;
+            int point = sides.PointOf[v];
+            o = point >= 0 ? OutVertex(point, ref output, ref s) : output.AddVertex(mesh.Positions[v], mesh.Attributes + (long)v * mesh.Layout.Stride);
+            sides.OutputOf[v] = o;
+            return o;
+        }
+
+        // The per-vertex state of one call (valid where StampOf is Stamp): the sides of the active planes (bit j of In:
+        // inside plane Active[j], of Out: outside), the surface point (-1 none yet) and the output vertex (-1 none yet).
+        // The planes carry the kept side's sign: keep * (n . p - w) for keep = +-1 is (keep n) . p - keep w bit for bit.
+        readonly struct VertexSides
+        {
+            public readonly ulong* In, Out;
+            public readonly int* PointOf, OutputOf;
+            readonly int* m_StampOf;
+            readonly float3* m_Positions;
+            readonly float4* m_Planes;
+            readonly int m_PlaneCount, m_Stamp;
+
+            public VertexSides(in MeshSource mesh, ref VoronoiLocalScratch s)
             {
-                int k = active[j];
-                float d = keep[k] * (math.dot(planes[k].xyz, p) - planes[k].w);
-                if (d > 0f)
-                    inside |= 1UL << j;
-                else if (d < 0f)
-                    outside |= 1UL << j;
-                else
-                    return false;
+                s.ActivePlanes.Clear();
+                for (int j = 0; j < s.Active.Length; j++)
+                {
+                    int k = s.Active[j];
+                    float keep = s.Keep[k];
+                    float4 plane = s.Planes[k];
+                    s.ActivePlanes.Add(new float4(keep * plane.xyz, keep * plane.w));
+                }
+                In = s.VertexIn.GetUnsafePtr();
+                Out = s.VertexOut.GetUnsafePtr();
+                PointOf = s.VertexPointId.GetUnsafePtr();
+                OutputOf = s.VertexOutput.GetUnsafePtr();
+                m_StampOf = s.VertexStamp.GetUnsafePtr();
+                m_Positions = mesh.Positions;
+                m_Planes = s.ActivePlanes.GetUnsafePtr();
+                m_PlaneCount = s.ActivePlanes.Length;
+                m_Stamp = s.Stamp[0];
             }
-            s.VertexIn[v] = inside;
-            s.VertexOut[v] = outside;
-            s.VertexPointId[v] = -1;
-            s.VertexStamp[v] = stamp;
-            return true;
+
+            // Vertex v's sides of the active planes, once per call; false when it lies exactly on one.
+            public bool Classify(int v)
+            {
+                if (m_StampOf[v] == m_Stamp)
+                    return true;
+                float3 p = m_Positions[v];
+                ulong inside = 0, outside = 0;
+                for (int j = 0; j < m_PlaneCount; j++)
+                {
+                    float4 plane = m_Planes[j];
+                    float d = math.dot(plane.xyz, p) - plane.w;
+                    if (d > 0f)
+                        inside |= 1UL << j;
+                    else if (d < 0f)
+                        outside |= 1UL << j;
+                    else
+                        return false;
+                }
+                In[v] = inside;
+                Out[v] = outside;
+                PointOf[v] = -1;
+                OutputOf[v] = -1;
+                m_StampOf[v] = m_Stamp;
+                return true;
+            }
         }
     }
 }

@@ -1,4 +1,5 @@
 // VoronoiLocalCut: each cell face's cap, bounded by its sections and the inside parts of its edges, triangulated once.
+using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
@@ -34,6 +35,7 @@ namespace RealtimeDestruction.Core
                     s.Status[s.FaceVerts[face.x + k]] = -1;
             }
             JoinSamePositions(ref s);
+            GroupSections(ref s);
             s.CapPositions.Clear();
             s.CapSource.Clear();
             // An open input's face whose walk does not alternate (a section chain ending at a hole of the surface) records
@@ -127,11 +129,9 @@ namespace RealtimeDestruction.Core
         {
             s.Cap.EdgeFrom.Clear();
             s.Cap.EdgeTo.Clear();
-            for (int i = 0; i < s.Sections.Length; i++)
+            for (int i = s.SectionStart[plane]; i < s.SectionStart[plane + 1]; i++)
             {
                 int3 section = s.Sections[i];
-                if (section.z != plane)
-                    continue;
                 s.Cap.EdgeFrom.Add(LocalOf(section.x, 1, ref s));
                 s.Cap.EdgeTo.Add(LocalOf(section.y, 1, ref s));
             }
@@ -167,6 +167,32 @@ namespace RealtimeDestruction.Core
                 s.Sections[i] = new int3(First(section.x, slots, capacity - 1, positions),
                     First(section.y, slots, capacity - 1, positions), section.z);
             }
+        }
+
+        // Orders the section segments by plane, each plane's in the order they were made (a stable counting sort), and
+        // s.SectionStart[k] to where plane k's begin: a face's walk and edges read only its own.
+        static void GroupSections(ref VoronoiLocalScratch s)
+        {
+            int planes = s.Planes.Length, count = s.Sections.Length;
+            s.SectionStart.ResizeUninitialized(planes + 1);
+            int* start = s.SectionStart.GetUnsafePtr();
+            UnsafeUtility.MemClear(start, (long)(planes + 1) * sizeof(int));
+            int3* sections = s.Sections.GetUnsafePtr();
+            for (int i = 0; i < count; i++)
+                start[sections[i].z + 1]++;
+            for (int k = 0; k < planes; k++)
+                start[k + 1] += start[k];
+            s.SectionsByPlane.ResizeUninitialized(count);
+            int3* grouped = s.SectionsByPlane.GetUnsafePtr();
+            // start[k] runs up to plane k's end while filling, then is shifted back.
+            for (int i = 0; i < count; i++)
+                grouped[start[sections[i].z]++] = sections[i];
+            for (int k = planes; k > 0; k--)
+                start[k] = start[k - 1];
+            start[0] = 0;
+            NativeList<int3> ungrouped = s.Sections;
+            s.Sections = s.SectionsByPlane;
+            s.SectionsByPlane = ungrouped;
         }
 
         static int First(int point, int* slots, int mask, float3* positions)

@@ -26,6 +26,8 @@ namespace RealtimeDestruction.Core
             s.VertexPointId[v] = id;
             int stride = mesh.Layout.Stride;
             NewPoint(mesh.Positions[v], new int2(-1, -1), ref s, stride);
+            // A vertex a kept triangle wrote already has its output vertex.
+            s.PointOut[id] = s.VertexOutput[v];
             if (stride > 0)
                 UnsafeUtility.MemCpy(s.PointAttr.GetUnsafePtr() + (long)id * stride, mesh.Attributes + (long)v * stride,
                     stride * sizeof(float));

@@ -64,20 +64,16 @@ namespace RealtimeDestruction.Core
         {
             int3 face = s.Faces[f];
             int plane = face.z;
-            for (int i = 0; i < s.Sections.Length; i++)
+            for (int i = s.SectionStart[plane]; i < s.SectionStart[plane + 1]; i++)
             {
                 int3 section = s.Sections[i];
-                if (section.z != plane)
-                    continue;
                 s.PointRole[section.x] |= 1;
                 s.PointRole[section.y] |= 2;
             }
             bool ok = WalkRoles(face, plane, mode, ref s);
-            for (int i = 0; i < s.Sections.Length; i++)
+            for (int i = s.SectionStart[plane]; i < s.SectionStart[plane + 1]; i++)
             {
                 int3 section = s.Sections[i];
-                if (section.z != plane)
-                    continue;
                 s.PointRole[section.x] = 0;
                 s.PointRole[section.y] = 0;
             }
@@ -88,11 +84,9 @@ namespace RealtimeDestruction.Core
         {
             bool emit = mode == k_Emit;
             int ends = 0;
-            for (int i = 0; i < s.Sections.Length; i++)
+            for (int i = s.SectionStart[plane]; i < s.SectionStart[plane + 1]; i++)
             {
                 int3 section = s.Sections[i];
-                if (section.z != plane)
-                    continue;
                 if (s.PointRole[section.x] == 1)
                     ends++;
                 if (s.PointRole[section.y] == 2)

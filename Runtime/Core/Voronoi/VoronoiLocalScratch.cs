@@ -31,6 +31,8 @@ namespace RealtimeDestruction.Core
         public NativeList<byte> FaceOpen;
         /// <summary>The bisector planes that are faces of the polytope.</summary>
         public NativeList<int> Active;
+        /// <summary>The active planes with the kept side's sign folded in (positive inside the cell).</summary>
+        public NativeList<float4> ActivePlanes;
 
         /// <summary>The clipped surface's points (input vertices, input edge x plane, triangle x two planes):
         /// position, attributes, output vertex (-1 until written), and for a triangle x two planes point the planes.</summary>
@@ -47,15 +49,20 @@ namespace RealtimeDestruction.Core
         public NativeList<float> RingSide;
         /// <summary>Section segments (from, to, plane), in the cap's winding (against the surface's).</summary>
         public NativeList<int3> Sections;
+        /// <summary>While the caps are built: where each plane's sections begin in <see cref="Sections"/> (grouped by
+        /// plane), and the other buffer of the grouping.</summary>
+        public NativeList<int> SectionStart;
+        public NativeList<int3> SectionsByPlane;
         /// <summary>Triangle x two planes points kept: (point, plane a, plane b).</summary>
         public NativeList<int3> Triples;
         public NativeList<float> Temp;
         /// <summary>Per input vertex, valid where <see cref="VertexStamp"/> is <c>Stamp[0]</c> (this call's): its
-        /// sides of the active planes (bit j: plane Active[j]) and its surface point (-1 none yet). The stamp lives in
-        /// native memory, so a job's copy of the workspace counts on from the last call of any copy.</summary>
+        /// sides of the active planes (bit j: plane Active[j]), its surface point and its output vertex (-1 none yet).
+        /// The stamp lives in native memory, so a job's copy of the workspace counts on from the last call of any copy.</summary>
         public NativeList<ulong> VertexIn;
         public NativeList<ulong> VertexOut;
         public NativeList<int> VertexPointId;
+        public NativeList<int> VertexOutput;
         public NativeList<int> VertexStamp;
         public NativeList<int> Stamp;
         /// <summary>The piece's triangles near the cell, ascending (<see cref="VoronoiTriangleGrid"/>), and one bit per
@@ -97,6 +104,7 @@ namespace RealtimeDestruction.Core
             Status = new NativeList<sbyte>(64, allocator);
             FaceOpen = new NativeList<byte>(32, allocator);
             Active = new NativeList<int>(32, allocator);
+            ActivePlanes = new NativeList<float4>(32, allocator);
             PointPos = new NativeList<float3>(256, allocator);
             PointAttr = new NativeList<float>(256, allocator);
             PointOut = new NativeList<int>(256, allocator);
@@ -109,11 +117,14 @@ namespace RealtimeDestruction.Core
             NewRingTag = new NativeList<int>(32, allocator);
             RingSide = new NativeList<float>(32, allocator);
             Sections = new NativeList<int3>(256, allocator);
+            SectionStart = new NativeList<int>(64, allocator);
+            SectionsByPlane = new NativeList<int3>(256, allocator);
             Triples = new NativeList<int3>(64, allocator);
             Temp = new NativeList<float>(16, allocator);
             VertexIn = new NativeList<ulong>(256, allocator);
             VertexOut = new NativeList<ulong>(256, allocator);
             VertexPointId = new NativeList<int>(256, allocator);
+            VertexOutput = new NativeList<int>(256, allocator);
             VertexStamp = new NativeList<int>(256, allocator);
             Stamp = new NativeList<int>(1, allocator);
             Stamp.Add(0);
@@ -149,6 +160,7 @@ namespace RealtimeDestruction.Core
             Status.Dispose();
             FaceOpen.Dispose();
             Active.Dispose();
+            ActivePlanes.Dispose();
             PointPos.Dispose();
             PointAttr.Dispose();
             PointOut.Dispose();
@@ -161,11 +173,14 @@ namespace RealtimeDestruction.Core
             NewRingTag.Dispose();
             RingSide.Dispose();
             Sections.Dispose();
+            SectionStart.Dispose();
+            SectionsByPlane.Dispose();
             Triples.Dispose();
             Temp.Dispose();
             VertexIn.Dispose();
             VertexOut.Dispose();
             VertexPointId.Dispose();
+            VertexOutput.Dispose();
             VertexStamp.Dispose();
             Stamp.Dispose();
             Candidates.Dispose();
