@@ -96,7 +96,10 @@ namespace RealtimeDestruction.Core
             Candidates(grid, entry.IndexStart / 3, entry.IndexCount / 3, boxMin, boxMax, slack.x, ref s);
             // The edge x plane points: sized for about one per candidate triangle, so the map rarely grows.
             s.PointKeys.Reset(math.max(256, s.Candidates.Length));
-            var sides = new VertexSides(mesh, ref s);
+            var sides = new VertexSides(mesh, all, ref s);
+            VoronoiLocalScratch.Vertex* vx = sides.Vertices;
+            int* indices = mesh.Indices;
+            float3* positions = mesh.Positions;
             // The piece's triangles the cell keeps as they are: all of them, and the piece is whole in the cell.
             int unchanged = 0;
             for (int sub = 0; sub < mesh.SubMeshCount; sub++)
@@ -114,16 +117,14 @@ namespace RealtimeDestruction.Core
                         continue;
                     if (i >= end)
                         break;
-                    int a = mesh.Indices[i], b = mesh.Indices[i + 1], c = mesh.Indices[i + 2];
-                    float3 pa = mesh.Positions[a], pb = mesh.Positions[b], pc = mesh.Positions[c];
-                    float3 lo = math.min(pa, math.min(pb, pc)), hi = math.max(pa, math.max(pb, pc));
-                    if (math.any(hi < boxMin) || math.any(lo > boxMax))
+                    int a = indices[i], b = indices[i + 1], c = indices[i + 2];
+                    if (Misses(positions + a, positions + b, positions + c, boxMin, boxMax))
                         continue;
                     if (!sides.Classify(a) || !sides.Classify(b) || !sides.Classify(c))
                         return Failed;
-                    if ((sides.Out[a] & sides.Out[b] & sides.Out[c]) != 0)
+                    if ((vx[a].Out & vx[b].Out & vx[c].Out) != 0)
                         continue;
-                    ulong crossing = ~(sides.In[a] & sides.In[b] & sides.In[c]) & all;
+                    ulong crossing = ~(vx[a].In & vx[b].In & vx[c].In) & all;
                     if (crossing == 0)
                     {
                         // Inside every plane: the input vertices go to the output as they are, without surface points
@@ -266,6 +267,15 @@ namespace RealtimeDestruction.Core
             return new int2(lo, hi);
         }
 
+        // Whether the triangle's bounds miss the box (on some axis all three corners below its minimum or above its
+        // maximum): the bounds test of min / max per axis, corner by corner.
+        static bool Misses(float3* a, float3* b, float3* c, float3 boxMin, float3 boxMax)
+        {
+            return (a->x < boxMin.x && b->x < boxMin.x && c->x < boxMin.x) || (a->x > boxMax.x && b->x > boxMax.x && c->x > boxMax.x) ||
+                (a->y < boxMin.y && b->y < boxMin.y && c->y < boxMin.y) || (a->y > boxMax.y && b->y > boxMax.y && c->y > boxMax.y) ||
+                (a->z < boxMin.z && b->z < boxMin.z && c->z < boxMin.z) || (a->z > boxMax.z && b->z > boxMax.z && c->z > boxMax.z);
+        }
+
         static void AddTriangle(int a, int b, int c, ref MeshBuffers output)
         {
             output.Indices.Add(a);
@@ -285,24 +295,22 @@ namespace RealtimeDestruction.Core
             return o;
         }
 
-        // A new stamp for this call's per-vertex classification, the arrays grown to the piece's vertex count.
+        // A new stamp for this call's per-vertex state, the array grown to the piece's vertex count.
         static void NextStamp(int vertexCount, ref VoronoiLocalScratch s)
         {
-            int had = s.VertexStamp.Length;
+            int had = s.Vertices.Length;
             if (had < vertexCount)
             {
-                s.VertexStamp.ResizeUninitialized(vertexCount);
-                s.VertexIn.ResizeUninitialized(vertexCount);
-                s.VertexOut.ResizeUninitialized(vertexCount);
-                s.VertexPointId.ResizeUninitialized(vertexCount);
-                s.VertexOutput.ResizeUninitialized(vertexCount);
+                s.Vertices.ResizeUninitialized(vertexCount);
+                VoronoiLocalScratch.Vertex* vertices = s.Vertices.GetUnsafePtr();
                 for (int v = had; v < vertexCount; v++)
-                    s.VertexStamp[v] = 0;
+                    vertices[v].Stamp = 0;
             }
             if (s.Stamp[0] == int.MaxValue)
             {
-                for (int v = 0; v < s.VertexStamp.Length; v++)
-                    s.VertexStamp[v] = 0;
+                VoronoiLocalScratch.Vertex* vertices = s.Vertices.GetUnsafePtr();
+                for (int v = 0; v < s.Vertices.Length; v++)
+                    vertices[v].Stamp = 0;
                 s.Stamp[0] = 0;
             }
             s.Stamp[0] = s.Stamp[0] + 1;
@@ -312,28 +320,28 @@ namespace RealtimeDestruction.Core
         // vertex copied as it is (once per call).
         static int KeptVertex(in MeshSource mesh, int v, in VertexSides sides, ref MeshBuffers output, ref VoronoiLocalScratch s)
         {
-            int o = sides.OutputOf[v];
+            VoronoiLocalScratch.Vertex* vertex = sides.Vertices + v;
+            int o = vertex->Output;
             if (o >= 0)
                 return o;
-            int point = sides.PointOf[v];
+            int point = vertex->Point;
             o = point >= 0 ? OutVertex(point, ref output, ref s) : output.AddVertex(mesh.Positions[v], mesh.Attributes + (long)v * mesh.Layout.Stride);
-            sides.OutputOf[v] = o;
+            vertex->Output = o;
             return o;
         }
 
-        // The per-vertex state of one call (valid where StampOf is Stamp): the sides of the active planes (bit j of In:
-        // inside plane Active[j], of Out: outside), the surface point (-1 none yet) and the output vertex (-1 none yet).
-        // The planes carry the kept side's sign: keep * (n . p - w) for keep = +-1 is (keep n) . p - keep w bit for bit.
+        // Classifies the piece's vertices against the cell's active planes, once per call each, into their
+        // VoronoiLocalScratch.Vertex (valid where its stamp is this call's). The planes carry the kept side's sign:
+        // keep * (n . p - w) for keep = +-1 is (keep n) . p - keep w bit for bit.
         readonly struct VertexSides
         {
-            public readonly ulong* In, Out;
-            public readonly int* PointOf, OutputOf;
-            readonly int* m_StampOf;
+            public readonly VoronoiLocalScratch.Vertex* Vertices;
             readonly float3* m_Positions;
             readonly float4* m_Planes;
             readonly int m_PlaneCount, m_Stamp;
+            readonly ulong m_All;
 
-            public VertexSides(in MeshSource mesh, ref VoronoiLocalScratch s)
+            public VertexSides(in MeshSource mesh, ulong all, ref VoronoiLocalScratch s)
             {
                 s.ActivePlanes.Clear();
                 for (int j = 0; j < s.Active.Length; j++)
@@ -343,40 +351,38 @@ namespace RealtimeDestruction.Core
                     float4 plane = s.Planes[k];
                     s.ActivePlanes.Add(new float4(keep * plane.xyz, keep * plane.w));
                 }
-                In = s.VertexIn.GetUnsafePtr();
-                Out = s.VertexOut.GetUnsafePtr();
-                PointOf = s.VertexPointId.GetUnsafePtr();
-                OutputOf = s.VertexOutput.GetUnsafePtr();
-                m_StampOf = s.VertexStamp.GetUnsafePtr();
+                Vertices = s.Vertices.GetUnsafePtr();
                 m_Positions = mesh.Positions;
                 m_Planes = s.ActivePlanes.GetUnsafePtr();
                 m_PlaneCount = s.ActivePlanes.Length;
                 m_Stamp = s.Stamp[0];
+                m_All = all;
             }
 
-            // Vertex v's sides of the active planes, once per call; false when it lies exactly on one.
+            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], of Out: outside), once per
+            // call; false when it lies exactly on one (or a distance is not a number), and then nothing is recorded.
             public bool Classify(int v)
             {
-                if (m_StampOf[v] == m_Stamp)
+                VoronoiLocalScratch.Vertex* vertex = Vertices + v;
+                if (vertex->Stamp == m_Stamp)
                     return true;
                 float3 p = m_Positions[v];
                 ulong inside = 0, outside = 0;
                 for (int j = 0; j < m_PlaneCount; j++)
                 {
                     float4 plane = m_Planes[j];
-                    float d = math.dot(plane.xyz, p) - plane.w;
-                    if (d > 0f)
-                        inside |= 1UL << j;
-                    else if (d < 0f)
-                        outside |= 1UL << j;
-                    else
-                        return false;
+                    float d = plane.x * p.x + plane.y * p.y + plane.z * p.z - plane.w;
+                    ulong bit = 1UL << j;
+                    inside |= d > 0f ? bit : 0UL;
+                    outside |= d < 0f ? bit : 0UL;
                 }
-                In[v] = inside;
-                Out[v] = outside;
-                PointOf[v] = -1;
-                OutputOf[v] = -1;
-                m_StampOf[v] = m_Stamp;
+                if ((inside | outside) != m_All)
+                    return false;
+                vertex->In = inside;
+                vertex->Out = outside;
+                vertex->Point = -1;
+                vertex->Output = -1;
+                vertex->Stamp = m_Stamp;
                 return true;
             }
         }

@@ -19,15 +19,16 @@ namespace RealtimeDestruction.Core
 
         static int VertexPoint(in MeshSource mesh, int v, ref VoronoiLocalScratch s)
         {
-            int id = s.VertexPointId[v];
+            VoronoiLocalScratch.Vertex* vertex = s.Vertices.GetUnsafePtr() + v;
+            int id = vertex->Point;
             if (id >= 0)
                 return id;
             id = s.PointPos.Length;
-            s.VertexPointId[v] = id;
+            vertex->Point = id;
             int stride = mesh.Layout.Stride;
             NewPoint(mesh.Positions[v], new int2(-1, -1), ref s, stride);
             // A vertex a kept triangle wrote already has its output vertex.
-            s.PointOut[id] = s.VertexOutput[v];
+            s.PointOut[id] = vertex->Output;
             if (stride > 0)
                 UnsafeUtility.MemCpy(s.PointAttr.GetUnsafePtr() + (long)id * stride, mesh.Attributes + (long)v * stride,
                     stride * sizeof(float));

@@ -56,14 +56,10 @@ namespace RealtimeDestruction.Core
         /// <summary>Triangle x two planes points kept: (point, plane a, plane b).</summary>
         public NativeList<int3> Triples;
         public NativeList<float> Temp;
-        /// <summary>Per input vertex, valid where <see cref="VertexStamp"/> is <c>Stamp[0]</c> (this call's): its
-        /// sides of the active planes (bit j: plane Active[j]), its surface point and its output vertex (-1 none yet).
-        /// The stamp lives in native memory, so a job's copy of the workspace counts on from the last call of any copy.</summary>
-        public NativeList<ulong> VertexIn;
-        public NativeList<ulong> VertexOut;
-        public NativeList<int> VertexPointId;
-        public NativeList<int> VertexOutput;
-        public NativeList<int> VertexStamp;
+        /// <summary>Per input vertex, valid where its stamp is <c>Stamp[0]</c> (this call's), in one record so a vertex
+        /// is one memory access: <see cref="Vertex"/>. The stamp lives in native memory, so a job's copy of the
+        /// workspace counts on from the last call of any copy.</summary>
+        public NativeList<Vertex> Vertices;
         public NativeList<int> Stamp;
         /// <summary>The piece's triangles near the cell, ascending (<see cref="VoronoiTriangleGrid"/>), and one bit per
         /// triangle of the piece marking them while they are found (all zero between calls).</summary>
@@ -87,6 +83,18 @@ namespace RealtimeDestruction.Core
         public NativeList<int2> Items;
         public NativeList<float> ItemT;
         public EdgeAnalysisScratch Edges;
+
+        /// <summary>An input vertex's state in one call: its sides of the active planes (bit j of <see cref="In"/>:
+        /// inside plane Active[j], of <see cref="Out"/>: outside), its surface point and its output vertex (-1 none
+        /// yet), and the call's stamp when these are valid.</summary>
+        public struct Vertex
+        {
+            public ulong In;
+            public ulong Out;
+            public int Point;
+            public int Output;
+            public int Stamp;
+        }
 
         public VoronoiLocalScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -121,11 +129,7 @@ namespace RealtimeDestruction.Core
             SectionsByPlane = new NativeList<int3>(256, allocator);
             Triples = new NativeList<int3>(64, allocator);
             Temp = new NativeList<float>(16, allocator);
-            VertexIn = new NativeList<ulong>(256, allocator);
-            VertexOut = new NativeList<ulong>(256, allocator);
-            VertexPointId = new NativeList<int>(256, allocator);
-            VertexOutput = new NativeList<int>(256, allocator);
-            VertexStamp = new NativeList<int>(256, allocator);
+            Vertices = new NativeList<Vertex>(256, allocator);
             Stamp = new NativeList<int>(1, allocator);
             Stamp.Add(0);
             Candidates = new NativeList<int>(256, allocator);
@@ -177,11 +181,7 @@ namespace RealtimeDestruction.Core
             SectionsByPlane.Dispose();
             Triples.Dispose();
             Temp.Dispose();
-            VertexIn.Dispose();
-            VertexOut.Dispose();
-            VertexPointId.Dispose();
-            VertexOutput.Dispose();
-            VertexStamp.Dispose();
+            Vertices.Dispose();
             Stamp.Dispose();
             Candidates.Dispose();
             Marks.Dispose();
