@@ -126,9 +126,7 @@ namespace RealtimeDestruction.Core
             Triangles.Clear();
             ChunkCounts.Clear();
             State.Clear();
-            var bounds = Aabb.Empty;
-            for (int v = 0; v < batch.Positions.Length; v++)
-                bounds.Encapsulate(batch.Positions[v]);
+            var bounds = BoundsOf(batch);
             int triangles = batch.Indices.Length / 3;
             if (bounds.IsEmpty || triangles == 0 || !math.all(math.isfinite(bounds.Min)) || !math.all(math.isfinite(bounds.Max)))
             {
@@ -332,12 +330,38 @@ namespace RealtimeDestruction.Core
         public static unsafe void TriangleCells(float3* positions, int* indices, float3 origin, float3 inverse, int3 dims,
             out int3 lo, out int3 hi)
         {
-            float3 a = positions[indices[0]], b = positions[indices[1]], c = positions[indices[2]];
-            float3 min = math.min(a, math.min(b, c)), max = math.max(a, math.max(b, c));
-            lo = new int3(Cell(min.x, origin.x, inverse.x, dims.x), Cell(min.y, origin.y, inverse.y, dims.y),
-                Cell(min.z, origin.z, inverse.z, dims.z));
-            hi = new int3(Cell(max.x, origin.x, inverse.x, dims.x), Cell(max.y, origin.y, inverse.y, dims.y),
-                Cell(max.z, origin.z, inverse.z, dims.z));
+            // Per coordinate (math.min and math.max of floats, as the float3 forms are per component): the vector
+            // structs' operators cost several times as much in this loop off Burst.
+            float3* a = positions + indices[0], b = positions + indices[1], c = positions + indices[2];
+            lo = new int3(Cell(math.min(a->x, math.min(b->x, c->x)), origin.x, inverse.x, dims.x),
+                Cell(math.min(a->y, math.min(b->y, c->y)), origin.y, inverse.y, dims.y),
+                Cell(math.min(a->z, math.min(b->z, c->z)), origin.z, inverse.z, dims.z));
+            hi = new int3(Cell(math.max(a->x, math.max(b->x, c->x)), origin.x, inverse.x, dims.x),
+                Cell(math.max(a->y, math.max(b->y, c->y)), origin.y, inverse.y, dims.y),
+                Cell(math.max(a->z, math.max(b->z, c->z)), origin.z, inverse.z, dims.z));
+        }
+
+        // The batch's bounds (Aabb.Encapsulate's min and max, per coordinate).
+        static unsafe Aabb BoundsOf(in MeshBatch batch)
+        {
+            var bounds = Aabb.Empty;
+            int count = batch.Positions.Length;
+            if (count == 0)
+                return bounds;
+            float3* positions = batch.Positions.GetUnsafeReadOnlyPtr();
+            float minX = bounds.Min.x, minY = bounds.Min.y, minZ = bounds.Min.z;
+            float maxX = bounds.Max.x, maxY = bounds.Max.y, maxZ = bounds.Max.z;
+            for (int v = 0; v < count; v++)
+            {
+                float3* p = positions + v;
+                minX = math.min(minX, p->x);
+                minY = math.min(minY, p->y);
+                minZ = math.min(minZ, p->z);
+                maxX = math.max(maxX, p->x);
+                maxY = math.max(maxY, p->y);
+                maxZ = math.max(maxZ, p->z);
+            }
+            return new Aabb(new float3(minX, minY, minZ), new float3(maxX, maxY, maxZ));
         }
 
         public void Dispose()
