@@ -1,5 +1,6 @@
 // The convex polytope of one Voronoi cell inside a box, with the plane of every face and the face across every edge.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -11,7 +12,7 @@ namespace RealtimeDestruction.Core
     /// across each of its edges. The planes are <see cref="VoronoiCell.Bisector"/>'s, normalised as the plane cut
     /// normalises them, so a surface point on a face gets the bits the neighbouring cell computes for it.
     /// </summary>
-    internal static class VoronoiPolytope
+    internal static unsafe class VoronoiPolytope
     {
         /// <summary>Built: the polytope is in the scratch.</summary>
         public const int Built = 1;
@@ -43,10 +44,12 @@ namespace RealtimeDestruction.Core
                 CutPlane plane = VoronoiCell.Bisector(sites, cell, other).Normalized();
                 s.Planes.Add(new float4(plane.Normal, plane.Distance));
                 s.Keep.Add(cell > other ? 1f : -1f);
-                int result = Clip(s.Planes.Length - 1, ref s);
+                int result = Clip(s.Planes.Length - 1, ref s, out bool cut);
                 if (result != Built)
                     return result;
-                reachSq = FarthestSq(site, s);
+                // A plane that cuts nothing off leaves the polytope, and so its farthest vertex, as they were.
+                if (cut)
+                    reachSq = FarthestSq(site, s);
             }
             return Neighbours(ref s) ? Built : Degenerate;
         }
@@ -98,21 +101,30 @@ namespace RealtimeDestruction.Core
 
         // Clips the polytope by plane `plane`, keeping the cell's side: every face clipped in turn (the point on an edge
         // made once, from its lower vertex id), and the edges the plane leaves on the faces chained into its own face.
-        static int Clip(int plane, ref VoronoiLocalScratch s)
+        // `cut`: whether the plane cut something off (otherwise the polytope is as it was).
+        static int Clip(int plane, ref VoronoiLocalScratch s, out bool cut)
         {
+            cut = false;
             int pointCount = s.PolyPoints.Length;
             s.PointSide.ResizeUninitialized(pointCount);
             bool anyOut = false, anyIn = false;
+            // Inside's distance, the plane read once: keep * (n . p - w), the dot product in math.dot's order.
+            float4 pl = s.Planes[plane];
+            float keep = s.Keep[plane];
+            float3* points = s.PolyPoints.GetUnsafePtr();
+            int* faceVerts = s.FaceVerts.GetUnsafePtr();
+            float* side = s.PointSide.GetUnsafePtr();
             for (int f = 0; f < s.Faces.Length; f++)
             {
                 int3 face = s.Faces[f];
                 for (int k = 0; k < face.y; k++)
                 {
-                    int v = s.FaceVerts[face.x + k];
-                    float d = Inside(s, plane, s.PolyPoints[v]);
+                    int v = faceVerts[face.x + k];
+                    float3 p = points[v];
+                    float d = keep * (pl.x * p.x + pl.y * p.y + pl.z * p.z - pl.w);
                     if (d == 0f)
                         return Degenerate;
-                    s.PointSide[v] = d;
+                    side[v] = d;
                     if (d < 0f)
                         anyOut = true;
                     else
@@ -123,6 +135,7 @@ namespace RealtimeDestruction.Core
                 return Built;
             if (!anyIn)
                 return Empty;
+            cut = true;
             s.NewFaces.Clear();
             s.NewFaceVerts.Clear();
             s.ClipEdges.Clear();
