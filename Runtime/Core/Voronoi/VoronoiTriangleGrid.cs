@@ -70,9 +70,11 @@ namespace RealtimeDestruction.Core
         /// cells: never smaller for a larger x.</summary>
         public static int Cell(float x, float origin, float inverse, int dimension)
         {
-            // Compared as a float first: a point far outside the grid stays in range.
-            float t = math.floor((x - origin) * inverse);
-            if (!(t > 0f))
+            // floor(t), clamped to the grid, compared as a float first (a point far outside the grid stays in range; not a
+            // number gives 0): floor(t) > 0 exactly when t >= 1, floor(t) >= dimension - 1 (a whole number) exactly when t
+            // is, and a positive t truncates to its floor, so no floor is taken.
+            float t = (x - origin) * inverse;
+            if (!(t >= 1f))
                 return 0;
             return t >= dimension - 1 ? dimension - 1 : (int)t;
         }
