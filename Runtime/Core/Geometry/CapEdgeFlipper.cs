@@ -37,23 +37,30 @@ namespace RealtimeDestruction.Core
             if (!PairEdges(t, n, count, ref edges))
                 PairDirectedEdges(t, n, count, ref edges);
 
-            // Entries (triangle, u, v): the directed edge u -> v of that triangle, to test.
-            // The stack is written through a pointer; the list is only grown (to at least twelve free slots before
-            // a flip's four pushes) and its length is not kept.
-            stack.ResizeUninitialized(9 * count + 12);
+            // Entries (triangle, u, v, passes): the directed edge u -> v of that triangle, to test, and how many
+            // boundary edges were pushed above it. A boundary edge (no neighbour) stays one and is never flipped, so
+            // its test would do nothing: it is not stored, only counted on the entry below it, whose pop first spends
+            // one pass of the budget for each, so the flips (and where the budget stops them) are those of testing
+            // every pushed edge. The stack is written through a pointer; the list is only grown (to at least sixteen
+            // free slots before a flip's four pushes) and its length is not kept.
+            stack.ResizeUninitialized(12 * count + 16);
             int* st = stack.GetUnsafePtr();
             int capacity = stack.Length;
             int length = 0;
             for (int i = 0; i < count; i++)
             {
-                Push(st, ref length, i, t[i].x, t[i].y);
-                Push(st, ref length, i, t[i].y, t[i].z);
-                Push(st, ref length, i, t[i].z, t[i].x);
+                Push(st, ref length, i, t[i].x, t[i].y, n[i].x);
+                Push(st, ref length, i, t[i].y, t[i].z, n[i].y);
+                Push(st, ref length, i, t[i].z, t[i].x, n[i].z);
             }
             int budget = 16 * count + 64;
-            while (length >= 3 && budget-- > 0)
+            while (length >= 4)
             {
-                length -= 3;
+                length -= 4;
+                int passed = st[length + 3];
+                if (budget <= passed)
+                    break;
+                budget -= passed + 1;
                 int t1 = st[length], u = st[length + 1], v = st[length + 2];
                 int k1 = Slot(t[t1], u, v);
                 if (k1 < 0)
@@ -86,16 +93,16 @@ namespace RealtimeDestruction.Core
                     SetAcross(t, n, acrossUX, x, u, t1);
                 if (acrossVW >= 0)
                     SetAcross(t, n, acrossVW, w, v, t2);
-                if (length + 12 > capacity)
+                if (length + 16 > capacity)
                 {
                     stack.ResizeUninitialized(2 * capacity);
                     st = stack.GetUnsafePtr();
                     capacity = stack.Length;
                 }
-                Push(st, ref length, t1, u, x);
-                Push(st, ref length, t2, x, v);
-                Push(st, ref length, t2, v, w);
-                Push(st, ref length, t1, w, u);
+                Push(st, ref length, t1, u, x, acrossUX);
+                Push(st, ref length, t2, x, v, acrossXV);
+                Push(st, ref length, t2, v, w, acrossVW);
+                Push(st, ref length, t1, w, u, acrossWU);
             }
         }
 
@@ -181,12 +188,21 @@ namespace RealtimeDestruction.Core
             return other;
         }
 
-        static void Push(int* stack, ref int length, int triangle, int u, int v)
+        // Pushes the edge u -> v of a triangle, whose neighbour across it is `across`; a boundary edge (-1) is only
+        // counted on the entry below (none below: the stack would end with it, a test that does nothing).
+        static void Push(int* stack, ref int length, int triangle, int u, int v, int across)
         {
+            if (across < 0)
+            {
+                if (length > 0)
+                    stack[length - 1]++;
+                return;
+            }
             stack[length] = triangle;
             stack[length + 1] = u;
             stack[length + 2] = v;
-            length += 3;
+            stack[length + 3] = 0;
+            length += 4;
         }
 
         // Which edge of tri runs a -> b: 0 for (x, y), 1 for (y, z), 2 for (z, x); -1 for none.

@@ -1,4 +1,5 @@
 // The ring of nodes CapEarClipper clips: its links, its reflex corners in z-order, and the ear test.
+using System.Runtime.CompilerServices;
 using Unity.Collections;
 using Unity.Mathematics;
 using static RealtimeDestruction.Core.PolygonMath;
@@ -25,6 +26,9 @@ namespace RealtimeDestruction.Core
         /// <summary>The ear test's outcomes: a strict ear, an ear only the relaxed test takes (a sliver, or a
         /// reflex corner on its edge), no ear.</summary>
         public const int Strict = 0, Relaxed = 1, None = 2;
+
+        // Entries outside the ear's box the search steps over one by one before it jumps (EarLevel).
+        const int k_StepsBeforeJump = 4;
 
         public float2 At(int node) => Working(P, Point, node, Sign);
 
@@ -94,6 +98,9 @@ namespace RealtimeDestruction.Core
         /// reflex corner lies strictly inside; else <see cref="None"/>. <paramref name="blocker"/>: for None the reflex
         /// corner found inside (-1 when the corner itself is not convex), for Relaxed the first reflex corner found on
         /// the ear's boundary (-1 when only the sliver test relaxed it), for Strict -1.</summary>
+        // Kept out of line: inlined into the clipping loops, the .NET JIT's code for them ran the whole clipping about
+        // twice as slow (measured on the bunny's cap); one call per ear test costs little.
+        [MethodImpl(MethodImplOptions.NoInlining)]
         public int EarLevel(int ear, double areaEpsilon, out int blocker)
         {
             blocker = -1;
@@ -114,8 +121,10 @@ namespace RealtimeDestruction.Core
             // those of the box's corners, found by binary search in the sorted reflex corners.
             uint minZ = Z.Code(math.min(a, math.min(b, c)));
             uint maxZ = Z.Code(math.max(a, math.max(b, c)));
-            // Stretches of the z-range outside the box are jumped over (CapZOrder.NextInBox): a corner there lies
-            // outside the ear's box, so it cannot lie in the ear.
+            // Entries of the z-range outside the box are passed over: a corner there lies outside the ear's box, so
+            // it cannot lie in the ear. A few in a row are stepped over; a longer stretch is jumped over
+            // (CapZOrder.NextInBox, then a search from the entry on), which costs more than a step.
+            int outside = 0;
             for (int i = Z.LowerBound(minZ); i < Z.Count;)
             {
                 ulong entry = Z.Sorted[i];
@@ -124,9 +133,16 @@ namespace RealtimeDestruction.Core
                     break;
                 if (!CapZOrder.InBox(code, minZ, maxZ))
                 {
-                    i = Z.LowerBound(CapZOrder.NextInBox(code, minZ, maxZ), i + 1);
+                    if (++outside < k_StepsBeforeJump)
+                        i++;
+                    else
+                    {
+                        outside = 0;
+                        i = Z.SearchFrom(CapZOrder.NextInBox(code, minZ, maxZ), i + 1);
+                    }
                     continue;
                 }
+                outside = 0;
                 int n = (int)(entry & 0xFFFFFFFFu);
                 i++;
                 if (Reflex[n] == 0)

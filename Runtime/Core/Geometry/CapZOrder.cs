@@ -47,6 +47,32 @@ namespace RealtimeDestruction.Core
             return lo;
         }
 
+        // The first entry from `from` on whose code is at least `code`, as LowerBound, found by doubling steps from
+        // `from` before the binary search: the entry sought is usually a few on.
+        public int SearchFrom(uint code, int from)
+        {
+            ulong key = (ulong)code << 32;
+            int lo = from, step = 1;
+            int hi = from;
+            while (hi < Count && Sorted[hi] < key)
+            {
+                lo = hi + 1;
+                hi += step;
+                step <<= 1;
+            }
+            if (hi > Count)
+                hi = Count;
+            while (lo < hi)
+            {
+                int mid = (lo + hi) >> 1;
+                if (Sorted[mid] < key)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            return lo;
+        }
+
         // Whether a code lies in the box whose corners have codes zMin and zMax (x on the even bits, y on the odd).
         public static bool InBox(uint code, uint zMin, uint zMax)
         {
