@@ -93,7 +93,7 @@ namespace RealtimeDestruction.Core
                     int a = m_Indices[3 * t], b = m_Indices[3 * t + 1], c = m_Indices[3 * t + 2];
                     if (cls == k_Straddle)
                         EmitStraddle(a, b, c, m_Scratch.StraddleCuts[straddle++]);
-                    else if (!(m_HasMidEdges && EmitMidpointSplit(cls == k_Positive ? 1 : -1, a, b, c)))
+                    else if (!(m_HasMidEdges && HasTwoMidEndpoints(a, b, c) && EmitMidpointSplit(cls == k_Positive ? 1 : -1, a, b, c)))
                     {
                         if (cls == k_Positive)
                             EmitWhole(ref m_PositiveWriter, m_PositiveRemap, a, b, c);
@@ -128,11 +128,11 @@ namespace RealtimeDestruction.Core
 
         // A whole triangle whose neighbour across an edge was split at that edge's midpoint: split here too,
         // fanning the triangle (now a polygon with the midpoints on its edges) from one midpoint. False, having
-        // emitted nothing, when no edge of the triangle is a midpoint edge.
+        // emitted nothing, when no edge of the triangle is a midpoint edge (the caller has checked that two corners are
+        // midpoint edge endpoints, HasTwoMidEndpoints).
+        [MethodImpl(MethodImplOptions.NoInlining)]
         bool EmitMidpointSplit(int side, int a, int b, int c)
         {
-            if (!HasTwoMidEndpoints(a, b, c))
-                return false;
             int mab = MidIfSplit(side, a, b), mbc = MidIfSplit(side, b, c), mca = MidIfSplit(side, c, a);
             if (mab < 0 && mbc < 0 && mca < 0)
                 return false;
@@ -151,6 +151,7 @@ namespace RealtimeDestruction.Core
             return true;
         }
 
+        [MethodImpl(MethodImplOptions.NoInlining)]
         void EmitStraddle(int a, int b, int c, int3 cuts)
         {
             for (int side = -1; side <= 1; side += 2)
