@@ -53,6 +53,9 @@ namespace RealtimeDestruction.Core
                 Push(st, ref length, i, t[i].y, t[i].z, n[i].y);
                 Push(st, ref length, i, t[i].z, t[i].x, n[i].z);
             }
+            // The triangles' corners and neighbours as flat arrays: triangle i's are at 3 * i + slot.
+            int* corners = (int*)t;
+            int* across = (int*)n;
             int budget = 16 * count + 64;
             while (length >= 4)
             {
@@ -62,17 +65,22 @@ namespace RealtimeDestruction.Core
                     break;
                 budget -= passed + 1;
                 int t1 = st[length], u = st[length + 1], v = st[length + 2];
-                int k1 = Slot(t[t1], u, v);
+                int* c1 = corners + 3 * t1;
+                int k1 = Slot(c1, u, v);
                 if (k1 < 0)
                     continue; // flipped away since it was pushed
-                int t2 = At(n[t1], k1);
+                int* n1 = across + 3 * t1;
+                int t2 = n1[k1];
                 if (t2 < 0)
                     continue; // a boundary edge
-                int k2 = Slot(t[t2], v, u);
+                int* c2 = corners + 3 * t2;
+                int k2 = Slot(c2, v, u);
                 if (k2 < 0)
                     continue;
-                int w = At(t[t1], (k1 + 2) % 3);
-                int x = At(t[t2], (k2 + 2) % 3);
+                int k1Next = k1 == 2 ? 0 : k1 + 1, k1Last = k1 == 0 ? 2 : k1 - 1;
+                int k2Next = k2 == 2 ? 0 : k2 + 1, k2Last = k2 == 0 ? 2 : k2 - 1;
+                int w = c1[k1Last];
+                int x = c2[k2Last];
                 if (w == x)
                     continue;
                 float2 pu = Mirrored(p, u, sign), pv = Mirrored(p, v, sign), pw = Mirrored(p, w, sign), px = Mirrored(p, x, sign);
@@ -83,16 +91,25 @@ namespace RealtimeDestruction.Core
                 if (InCircle(pu, pv, pw, px) <= 0)
                     continue;
                 // Before: t1 = (u, v, w), t2 = (v, u, x); after: t1 = (u, x, w), t2 = (x, v, w).
-                int acrossVW = At(n[t1], (k1 + 1) % 3), acrossWU = At(n[t1], (k1 + 2) % 3);
-                int acrossUX = At(n[t2], (k2 + 1) % 3), acrossXV = At(n[t2], (k2 + 2) % 3);
-                t[t1] = new int3(u, x, w);
-                n[t1] = new int3(acrossUX, t2, acrossWU);
-                t[t2] = new int3(x, v, w);
-                n[t2] = new int3(acrossXV, acrossVW, t1);
+                int* n2 = across + 3 * t2;
+                int acrossVW = n1[k1Next], acrossWU = n1[k1Last];
+                int acrossUX = n2[k2Next], acrossXV = n2[k2Last];
+                c1[0] = u;
+                c1[1] = x;
+                c1[2] = w;
+                n1[0] = acrossUX;
+                n1[1] = t2;
+                n1[2] = acrossWU;
+                c2[0] = x;
+                c2[1] = v;
+                c2[2] = w;
+                n2[0] = acrossXV;
+                n2[1] = acrossVW;
+                n2[2] = t1;
                 if (acrossUX >= 0)
-                    SetAcross(t, n, acrossUX, x, u, t1);
+                    SetAcross(corners, across, acrossUX, x, u, t1);
                 if (acrossVW >= 0)
-                    SetAcross(t, n, acrossVW, w, v, t2);
+                    SetAcross(corners, across, acrossVW, w, v, t2);
                 if (length + 16 > capacity)
                 {
                     stack.ResizeUninitialized(2 * capacity);
@@ -214,12 +231,20 @@ namespace RealtimeDestruction.Core
             return -1;
         }
 
-        static void SetAcross(int3* t, int3* n, int triangle, int a, int b, int value)
+        // Which edge of the triangle with these corners runs a -> b, as Slot.
+        static int Slot(int* c, int a, int b)
         {
-            int k = Slot(t[triangle], a, b);
-            if (k == 0) n[triangle].x = value;
-            else if (k == 1) n[triangle].y = value;
-            else if (k == 2) n[triangle].z = value;
+            if (c[0] == a && c[1] == b) return 0;
+            if (c[1] == a && c[2] == b) return 1;
+            if (c[2] == a && c[0] == b) return 2;
+            return -1;
+        }
+
+        static void SetAcross(int* corners, int* across, int triangle, int a, int b, int value)
+        {
+            int k = Slot(corners + 3 * triangle, a, b);
+            if (k >= 0)
+                across[3 * triangle + k] = value;
         }
 
         static int At(int3 v, int k) => k == 0 ? v.x : k == 1 ? v.y : v.z;
