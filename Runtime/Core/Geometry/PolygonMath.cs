@@ -1,5 +1,6 @@
 // The 2D predicates and edge keys the cap and planar-region code share: orientation, in-circle, the mirrored
 // working frame and directed or undirected edge keys.
+using System.Runtime.CompilerServices;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -15,7 +16,9 @@ namespace RealtimeDestruction.Core
             return ((double)b.x - a.x) * ((double)c.y - a.y) - ((double)b.y - a.y) * ((double)c.x - a.x);
         }
 
-        // Positive when d lies inside the circle through the counter-clockwise triangle (a, b, c).
+        // Positive when d lies inside the circle through the counter-clockwise triangle (a, b, c). Inlined: called once
+        // per tested edge in the Lawson flips' loop, whose four points the .NET JIT otherwise passes through memory.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static double InCircle(float2 a, float2 b, float2 c, float2 d)
         {
             double adx = (double)a.x - d.x, ady = (double)a.y - d.y;
