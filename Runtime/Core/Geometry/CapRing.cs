@@ -28,7 +28,7 @@ namespace RealtimeDestruction.Core
         public const int Strict = 0, Relaxed = 1, None = 2;
 
         // Entries outside the ear's box the search steps over one by one before it jumps (EarLevel).
-        const int k_StepsBeforeJump = 4;
+        const int k_StepsBeforeJump = 16;
 
         public float2 At(int node) => Working(P, Point, node, Sign);
 
