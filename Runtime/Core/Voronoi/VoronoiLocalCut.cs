@@ -96,43 +96,50 @@ namespace RealtimeDestruction.Core
             Candidates(grid, entry.IndexStart / 3, entry.IndexCount / 3, boxMin, boxMax, slack.x, ref s);
             // The edge x plane points: sized for about one per candidate triangle, so the map rarely grows.
             s.PointKeys.Reset(math.max(256, s.Candidates.Length));
+            var sides = new VertexSides(mesh, all, ref s);
+            VoronoiLocalScratch.Vertex* vx = sides.Vertices;
+            int* indices = mesh.Indices;
+            float3* positions = mesh.Positions;
             // The piece's triangles the cell keeps as they are: all of them, and the piece is whole in the cell.
             int unchanged = 0;
             for (int sub = 0; sub < mesh.SubMeshCount; sub++)
             {
                 SubMeshRange range = mesh.SubMeshes[sub];
                 int end = range.IndexStart + range.IndexCount;
+                int* candidates = s.Candidates.GetUnsafePtr();
+                int candidateCount = s.Candidates.Length;
                 // The candidates ascend: those of this submesh are one run of them (none for an empty one, as the
                 // root pieces' interior submesh).
-                for (int n = range.IndexCount > 0 ? 0 : s.Candidates.Length; n < s.Candidates.Length; n++)
+                for (int n = range.IndexCount > 0 ? 0 : candidateCount; n < candidateCount; n++)
                 {
-                    int i = 3 * s.Candidates[n];
+                    int i = 3 * candidates[n];
                     if (i < range.IndexStart)
                         continue;
                     if (i >= end)
                         break;
-                    int a = mesh.Indices[i], b = mesh.Indices[i + 1], c = mesh.Indices[i + 2];
-                    float3 pa = mesh.Positions[a], pb = mesh.Positions[b], pc = mesh.Positions[c];
-                    float3 lo = math.min(pa, math.min(pb, pc)), hi = math.max(pa, math.max(pb, pc));
-                    if (math.any(hi < boxMin) || math.any(lo > boxMax))
+                    int a = indices[i], b = indices[i + 1], c = indices[i + 2];
+                    if (Misses(positions + a, positions + b, positions + c, boxMin, boxMax))
                         continue;
-                    if (!Classify(mesh, a, ref s) || !Classify(mesh, b, ref s) || !Classify(mesh, c, ref s))
+                    if (!sides.Classify(a) || !sides.Classify(b) || !sides.Classify(c))
                         return Failed;
-                    if ((s.VertexOut[a] & s.VertexOut[b] & s.VertexOut[c]) != 0)
+                    if ((vx[a].Out & vx[b].Out & vx[c].Out) != 0)
                         continue;
-                    ulong crossing = ~(s.VertexIn[a] & s.VertexIn[b] & s.VertexIn[c]) & all;
+                    ulong crossing = ~(vx[a].In & vx[b].In & vx[c].In) & all;
+                    if (crossing == 0)
+                    {
+                        // Inside every plane: the input vertices go to the output as they are, without surface points
+                        // (a point is made for a vertex only when a clipped triangle uses it, and takes its output
+                        // vertex then).
+                        unchanged++;
+                        AddTriangle(KeptVertex(mesh, a, sides, ref output, ref s), KeptVertex(mesh, b, sides, ref output, ref s),
+                            KeptVertex(mesh, c, sides, ref output, ref s), ref output);
+                        continue;
+                    }
                     s.Crossing.Clear();
                     for (int j = 0; crossing != 0; j++, crossing >>= 1)
                         if ((crossing & 1UL) != 0)
                             s.Crossing.Add(s.Active[j]);
                     int va = VertexPoint(mesh, a, ref s), vb = VertexPoint(mesh, b, ref s), vc = VertexPoint(mesh, c, ref s);
-                    if (s.Crossing.Length == 0)
-                    {
-                        unchanged++;
-                        AddTriangle(OutVertex(va, ref output, ref s), OutVertex(vb, ref output, ref s),
-                            OutVertex(vc, ref output, ref s), ref output);
-                        continue;
-                    }
                     s.Ring.Clear();
                     s.RingTag.Clear();
                     s.Ring.Add(va);
@@ -260,6 +267,15 @@ namespace RealtimeDestruction.Core
             return new int2(lo, hi);
         }
 
+        // Whether the triangle's bounds miss the box (on some axis all three corners below its minimum or above its
+        // maximum): the bounds test of min / max per axis, corner by corner.
+        static bool Misses(float3* a, float3* b, float3* c, float3 boxMin, float3 boxMax)
+        {
+            return (a->x < boxMin.x && b->x < boxMin.x && c->x < boxMin.x) || (a->x > boxMax.x && b->x > boxMax.x && c->x > boxMax.x) ||
+                (a->y < boxMin.y && b->y < boxMin.y && c->y < boxMin.y) || (a->y > boxMax.y && b->y > boxMax.y && c->y > boxMax.y) ||
+                (a->z < boxMin.z && b->z < boxMin.z && c->z < boxMin.z) || (a->z > boxMax.z && b->z > boxMax.z && c->z > boxMax.z);
+        }
+
         static void AddTriangle(int a, int b, int c, ref MeshBuffers output)
         {
             output.Indices.Add(a);
@@ -279,56 +295,96 @@ namespace RealtimeDestruction.Core
             return o;
         }
 
-        // A new stamp for this call's per-vertex classification, the arrays grown to the piece's vertex count.
+        // A new stamp for this call's per-vertex state, the array grown to the piece's vertex count.
         static void NextStamp(int vertexCount, ref VoronoiLocalScratch s)
         {
-            int had = s.VertexStamp.Length;
+            int had = s.Vertices.Length;
             if (had < vertexCount)
             {
-                s.VertexStamp.ResizeUninitialized(vertexCount);
-                s.VertexIn.ResizeUninitialized(vertexCount);
-                s.VertexOut.ResizeUninitialized(vertexCount);
-                s.VertexPointId.ResizeUninitialized(vertexCount);
+                s.Vertices.ResizeUninitialized(vertexCount);
+                VoronoiLocalScratch.Vertex* vertices = s.Vertices.GetUnsafePtr();
                 for (int v = had; v < vertexCount; v++)
-                    s.VertexStamp[v] = 0;
+                    vertices[v].Stamp = 0;
             }
             if (s.Stamp[0] == int.MaxValue)
             {
-                for (int v = 0; v < s.VertexStamp.Length; v++)
-                    s.VertexStamp[v] = 0;
+                VoronoiLocalScratch.Vertex* vertices = s.Vertices.GetUnsafePtr();
+                for (int v = 0; v < s.Vertices.Length; v++)
+                    vertices[v].Stamp = 0;
                 s.Stamp[0] = 0;
             }
             s.Stamp[0] = s.Stamp[0] + 1;
         }
 
-        // Vertex v's sides of the active planes (bit j of VertexIn: inside plane Active[j], of VertexOut: outside), once
-        // per call; false when it lies exactly on one.
-        static bool Classify(in MeshSource mesh, int v, ref VoronoiLocalScratch s)
+        // Input vertex v's output vertex for a triangle kept as it is: its surface point's when it has one, else the
+        // vertex copied as it is (once per call).
+        static int KeptVertex(in MeshSource mesh, int v, in VertexSides sides, ref MeshBuffers output, ref VoronoiLocalScratch s)
         {
-            int stamp = s.Stamp[0];
-            if (s.VertexStamp[v] == stamp)
-                return true;
-            float3 p = mesh.Positions[v];
-            ulong inside = 0, outside = 0;
-            float4* planes = s.Planes.GetUnsafePtr();
-            float* keep = s.Keep.GetUnsafePtr();
-            int* active = s.Active.GetUnsafePtr();
-            for (int j = 0; j < s.Active.Length; j++)
+            VoronoiLocalScratch.Vertex* vertex = sides.Vertices + v;
+            int o = vertex->Output;
+            if (o >= 0)
+                return o;
+            int point = vertex->Point;
+            o = point >= 0 ? OutVertex(point, ref output, ref s) : output.AddVertex(mesh.Positions[v], mesh.Attributes + (long)v * mesh.Layout.Stride);
+            vertex->Output = o;
+            return o;
+        }
+
+        // Classifies the piece's vertices against the cell's active planes, once per call each, into their
+        // VoronoiLocalScratch.Vertex (valid where its stamp is this call's). The planes carry the kept side's sign:
+        // keep * (n . p - w) for keep = +-1 is (keep n) . p - keep w bit for bit.
+        readonly struct VertexSides
+        {
+            public readonly VoronoiLocalScratch.Vertex* Vertices;
+            readonly float3* m_Positions;
+            readonly float4* m_Planes;
+            readonly int m_PlaneCount, m_Stamp;
+            readonly ulong m_All;
+
+            public VertexSides(in MeshSource mesh, ulong all, ref VoronoiLocalScratch s)
             {
-                int k = active[j];
-                float d = keep[k] * (math.dot(planes[k].xyz, p) - planes[k].w);
-                if (d > 0f)
-                    inside |= 1UL << j;
-                else if (d < 0f)
-                    outside |= 1UL << j;
-                else
-                    return false;
+                s.ActivePlanes.Clear();
+                for (int j = 0; j < s.Active.Length; j++)
+                {
+                    int k = s.Active[j];
+                    float keep = s.Keep[k];
+                    float4 plane = s.Planes[k];
+                    s.ActivePlanes.Add(new float4(keep * plane.xyz, keep * plane.w));
+                }
+                Vertices = s.Vertices.GetUnsafePtr();
+                m_Positions = mesh.Positions;
+                m_Planes = s.ActivePlanes.GetUnsafePtr();
+                m_PlaneCount = s.ActivePlanes.Length;
+                m_Stamp = s.Stamp[0];
+                m_All = all;
             }
-            s.VertexIn[v] = inside;
-            s.VertexOut[v] = outside;
-            s.VertexPointId[v] = -1;
-            s.VertexStamp[v] = stamp;
-            return true;
+
+            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], of Out: outside), once per
+            // call; false when it lies exactly on one (or a distance is not a number), and then nothing is recorded.
+            public bool Classify(int v)
+            {
+                VoronoiLocalScratch.Vertex* vertex = Vertices + v;
+                if (vertex->Stamp == m_Stamp)
+                    return true;
+                float3 p = m_Positions[v];
+                ulong inside = 0, outside = 0;
+                for (int j = 0; j < m_PlaneCount; j++)
+                {
+                    float4 plane = m_Planes[j];
+                    float d = plane.x * p.x + plane.y * p.y + plane.z * p.z - plane.w;
+                    ulong bit = 1UL << j;
+                    inside |= d > 0f ? bit : 0UL;
+                    outside |= d < 0f ? bit : 0UL;
+                }
+                if ((inside | outside) != m_All)
+                    return false;
+                vertex->In = inside;
+                vertex->Out = outside;
+                vertex->Point = -1;
+                vertex->Output = -1;
+                vertex->Stamp = m_Stamp;
+                return true;
+            }
         }
     }
 }
