@@ -149,5 +149,44 @@ namespace RealtimeDestruction.Tests.Core.Fracture
                 soup.Dispose();
             }
         }
+
+        // A convex piece always cuts into exactly two, so with generations to spare a fracture of a convex shape fills
+        // its budget exactly: not one piece over it, and not one under (a cut that would make the count equal to the
+        // budget is allowed). Odd budgets split unevenly between the two halves of a generation's pieces.
+        [Test]
+        public void ConvexShape_WithGenerationsToSpare_FillsTheBudgetExactly([Values(2, 3, 5, 8, 13, 21)] int maxPieces)
+        {
+            var shapes = new[]
+            {
+                IcosphereShape.Create(1f, 2, Allocator.Persistent),
+                BoxShape.Create(new float3(2f, 1f, 0.5f), Allocator.Persistent),
+            };
+            try
+            {
+                for (int s = 0; s < shapes.Length; s++)
+                for (uint seed = 1; seed <= 3; seed++)
+                {
+                    var settings = FractureInvariantTests.SettingsFor(shapes[s], FractureSettings.MaxGenerations, seed);
+                    settings.MaxPieces = maxPieces;
+                    var result = RealtimeDestruction.Core.Fracture.Run(shapes[s], settings, Allocator.Persistent);
+                    try
+                    {
+                        string context = "shape " + s + " seed " + seed + " budget " + maxPieces;
+                        Assert.That(result.Status, Is.EqualTo(CutStatus.Valid), context);
+                        Assert.That(result.Count, Is.EqualTo(maxPieces), context + ": the budget filled exactly");
+                        FractureInvariantTests.CheckPieces(shapes[s], settings, result, context);
+                    }
+                    finally
+                    {
+                        result.Dispose();
+                    }
+                }
+            }
+            finally
+            {
+                foreach (var shape in shapes)
+                    shape.Dispose();
+            }
+        }
     }
 }
