@@ -258,6 +258,82 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
             Assert.That(StateOf(empty), Is.EqualTo("Intact"));
         }
 
+        // A fracture that makes no cut (every piece below the minimum size) breaks nothing: no report, no fragment, no
+        // cooked mesh, the original stays active and intact, scheduled or immediate, and can be asked again.
+        [Test]
+        public void AFractureThatCutsNothing_LeavesTheObjectIntact_WithoutFragments()
+        {
+            // Pieces below 10 m are not cut: the 1 m box stays one piece.
+            Destructible d = MakeBox(new float3(1f), Material(3, 10f));
+            var reports = new List<FractureReport>();
+            d.Fractured += reports.Add;
+            Assert.That(d.FractureImmediate(Vector3.zero, s_Down, 20f), Is.Null, "immediate: nothing broke");
+            Assert.That(StateOf(d), Is.EqualTo("Intact"));
+
+            Assert.That(d.Fracture(Vector3.zero, s_Down, 20f), Is.True, "scheduled: the fracture starts");
+            List<string> states = RunToEnd(d);
+            Assert.That(states, Is.EqualTo(new[] { "Fracturing", "Intact" }), "back to intact once the jobs end");
+            Assert.That(d.IsFractured, Is.False);
+            Assert.That(d.gameObject.activeSelf, Is.True, "the original stays");
+            Assert.That(reports, Is.Empty, "no Fractured event");
+            Assert.That(PhysicsStandIn.BakedMeshes, Is.EqualTo(0), "no fragment mesh cooked");
+        }
+
+        // Fragments take the original's place in its hierarchy: the same parent and local position, rotation and
+        // scale, so their meshes (in the original's local space) cover the original's world bounds; their masses add up
+        // to density x the world volume (the scale's determinant), with centres of mass inside the world bounds.
+        [Test]
+        public void Fragments_TakeTheOriginalsParentAndTransform_AndItsWorldVolume()
+        {
+            var parent = new GameObject("parent");
+            m_Created.Add(parent);
+            parent.transform.localPosition = new Vector3(-1f, 0.5f, 2f);
+            parent.transform.localRotation = Quaternion.Euler(0f, 30f, 0f);
+            Destructible d = MakeBox(new float3(1f), Material(2, 0.01f));
+            Transform t = d.transform;
+            t.SetParent(parent.transform, false);
+            t.localPosition = new Vector3(3f, 1f, -2f);
+            t.localRotation = Quaternion.Euler(20f, 0f, 45f);
+            t.localScale = new Vector3(2f, 0.5f, 1.5f);
+            float density = d.Material.Properties.Density;
+
+            FractureReport report = d.FractureImmediate(t.position, s_Down, 20f);
+            Assert.That(report, Is.Not.Null);
+            Assert.That(report.Fragments.Count, Is.GreaterThanOrEqualTo(2));
+            float mass = 0f;
+            float3 min = new float3(float.MaxValue), max = new float3(float.MinValue);
+            foreach (Fragment fragment in report.Fragments)
+            {
+                Transform f = fragment.transform;
+                Assert.That(f.parent, Is.SameAs(parent.transform), "the original's parent");
+                Assert.That(f.localPosition, Is.EqualTo(t.localPosition), "local position");
+                Assert.That(f.localRotation, Is.EqualTo(t.localRotation), "local rotation");
+                Assert.That(f.localScale, Is.EqualTo(t.localScale), "local scale");
+                MeshBuffers piece = MeshBridge.Read(fragment.GetComponent<MeshFilter>().sharedMesh, Allocator.Temp);
+                for (int v = 0; v < piece.VertexCount; v++)
+                {
+                    float3 w = (float3)f.TransformPoint((Vector3)piece.Positions[v]);
+                    min = math.min(min, w);
+                    max = math.max(max, w);
+                }
+                piece.Dispose();
+                mass += fragment.GetComponent<Rigidbody>().mass;
+            }
+            Assert.That(mass, Is.EqualTo(density * 2f * 0.5f * 1.5f).Within(1e-3f * mass), "density x world volume");
+            Assert.That(report.TotalMass, Is.EqualTo(mass).Within(1e-3f * mass));
+            // The original's own world bounds: its eight corners through its transform.
+            float3 expectedMin = new float3(float.MaxValue), expectedMax = new float3(float.MinValue);
+            for (int c = 0; c < 8; c++)
+            {
+                float3 w = (float3)t.TransformPoint(new Vector3((c & 1) != 0 ? 0.5f : -0.5f, (c & 2) != 0 ? 0.5f : -0.5f,
+                    (c & 4) != 0 ? 0.5f : -0.5f));
+                expectedMin = math.min(expectedMin, w);
+                expectedMax = math.max(expectedMax, w);
+            }
+            Assert.That(math.distance(min, expectedMin) + math.distance(max, expectedMax), Is.LessThan(1e-4f),
+                "the fragments cover the original's world bounds, no more");
+        }
+
         // Disabling the component mid-fracture drops the fracture (jobs completed, memory freed): intact again.
         [Test]
         public void DisabledWhileFracturing_DropsTheFracture_AndIsIntactAgain()
