@@ -4,6 +4,7 @@ using NUnit.Framework;
 using RealtimeDestruction.Core;
 using RealtimeDestruction.Tests.Core.Fixtures;
 using Unity.Collections;
+using Unity.Mathematics;
 
 namespace RealtimeDestruction.Tests.Core.Fracture
 {
@@ -83,6 +84,46 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             finally
             {
                 operation.Dispose();
+                mesh.Dispose();
+            }
+        }
+
+        // The volume floor is a fraction of the input's volume, the sum of its parts' volumes, whichever way each part
+        // was wound: a mesh beside an inside-out copy of itself (reoriented before the fracture) holds twice the mesh's
+        // volume, not nothing, and no piece of its fracture is below the floor of that volume.
+        [Test]
+        public void AMeshBesideItsInsideOutCopy_KeepsTheFloorOfBothVolumes([Values("fandisk.obj", "cow.obj")] string file)
+        {
+            var mesh = TestMeshes.Load(file, Allocator.Persistent);
+            var copy = TestMeshes.Load(file, Allocator.Persistent);
+            MeshBuffers both = default;
+            var operation = new FractureOperation();
+            try
+            {
+                for (int i = 0; i < copy.Indices.Length; i += 3)
+                    (copy.Indices[i + 1], copy.Indices[i + 2]) = (copy.Indices[i + 2], copy.Indices[i + 1]);
+                Aabb bounds = MeshStats.Bounds(mesh);
+                MeshCombine.Translate(ref copy, new float3(2f * (bounds.Max.x - bounds.Min.x), 0f, 0f));
+                both = MeshCombine.Merge(mesh, copy, Allocator.Persistent);
+                double volume = 2.0 * System.Math.Abs(MeshStats.SignedVolume(mesh));
+                double smallest = double.MaxValue;
+                for (uint seed = 1; seed <= 6; seed++)
+                {
+                    var settings = FractureInvariantTests.SettingsFor(both, 6, seed);
+                    operation.Run(both, settings);
+                    FractureResult result = operation.CompleteInPlace();
+                    Assert.That(result.Notes & FractureNotes.InputReoriented, Is.EqualTo(FractureNotes.InputReoriented), "seed " + seed);
+                    for (int i = 0; i < result.Count; i++)
+                        smallest = System.Math.Min(smallest, System.Math.Abs(Volume(result.Meshes, result.Meshes.Entries[i])) / volume);
+                }
+                Assert.That(smallest, Is.GreaterThanOrEqualTo(FractureSettings.MinPieceVolumeFraction), "the smallest piece, of both parts' volume");
+            }
+            finally
+            {
+                operation.Dispose();
+                if (both.IsCreated)
+                    both.Dispose();
+                copy.Dispose();
                 mesh.Dispose();
             }
         }
