@@ -69,8 +69,9 @@ namespace RealtimeDestruction.Tests.Core.Fracture
                     Assert.That(ids.Add(info.Id), Is.True, at + " has an id of its own");
                     Assert.That(info.Generation, Is.InRange(0, settings.Generations), at + " generation");
                     var pieceBounds = MeshStats.Bounds(piece);
-                    Assert.That(math.distance(info.Bounds.Min, pieceBounds.Min) + math.distance(info.Bounds.Max, pieceBounds.Max),
-                        Is.LessThanOrEqualTo(1e-6f * math.length(bounds.Max - bounds.Min)), at + " bounds are its mesh's");
+                    // Exactly: a piece's bounds are those of its final positions, after the snap moved any.
+                    Assert.That(info.Bounds.Min, Is.EqualTo(pieceBounds.Min), at + " bounds are its mesh's (min)");
+                    Assert.That(info.Bounds.Max, Is.EqualTo(pieceBounds.Max), at + " bounds are its mesh's (max)");
                     // Exactly closed: every edge shared by two triangles with bit-identical positions (no weld
                     // tolerance at all, so no crack of any size hides).
                     float weld = 0f;
@@ -192,6 +193,42 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             {
                 foreach (var shape in shapes)
                     shape.Dispose();
+            }
+        }
+
+        // A tetrahedron whose apex is its last vertex, the only one at the top: every piece's bounds are its mesh's,
+        // the apex included, from the uncut input (generation 0) through the cut pieces.
+        [Test]
+        public void Tetrahedron_ApexLast_EveryGeneration_PiecesClosedWithTheirOwnBounds([Values(0, 1, 2, 4)] int generations)
+        {
+            var positions = new[]
+            {
+                new float3(-1f, 0f, -1f), new float3(1f, 0f, -1f), new float3(0f, 0f, 1.2f), new float3(0.1f, 1.5f, -0.2f),
+            };
+            var indices = new[] { 0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0 };
+            var tetrahedron = ArrayMesh.Create(positions, indices, Allocator.Persistent);
+            try
+            {
+                Assert.That(MeshStats.SignedVolume(tetrahedron), Is.GreaterThan(0.0), "wound outward");
+                for (uint seed = 1; seed <= 4; seed++)
+                {
+                    var settings = SettingsFor(tetrahedron, generations, seed);
+                    var result = RealtimeDestruction.Core.Fracture.Run(tetrahedron, settings, Allocator.Persistent);
+                    try
+                    {
+                        CheckPieces(tetrahedron, settings, result, "tetrahedron, generations " + generations + ", seed " + seed);
+                        if (generations == 0)
+                            Assert.That(result.Pieces[0].Bounds.Max.y, Is.EqualTo(1.5f), "the apex is in the bounds");
+                    }
+                    finally
+                    {
+                        result.Dispose();
+                    }
+                }
+            }
+            finally
+            {
+                tetrahedron.Dispose();
             }
         }
     }
