@@ -337,6 +337,38 @@ namespace RealtimeDestruction.Tests.Runtime
             }
         }
 
+        // A tangent stored without its w (3 components) decodes with w = +1, the bitangent sign Unity assumes; w = 0 would
+        // be no tangent frame at all.
+        [Test]
+        public void Unpack_ThreeComponentTangent_GetsWPlusOne()
+        {
+            var layout = new VertexStreamLayout();
+            layout.Add(VertexChannel.Position, VertexElementFormat.Float32, 3, 0);
+            layout.Add(VertexChannel.Tangent, VertexElementFormat.Float32, 3, 1);
+            float* stream0 = stackalloc float[6] { 1f, 2f, 3f, 4f, 5f, 6f };
+            float* stream1 = stackalloc float[6] { 1f, 0f, 0f, 0f, 0f, -1f };
+            byte** streams = stackalloc byte*[VertexStreamLayout.MaxStreams];
+            streams[0] = (byte*)stream0;
+            streams[1] = (byte*)stream1;
+            var mesh = new MeshBuffers(VertexLayout.PositionsOnly, 2, 0, 0, Allocator.Temp);
+            try
+            {
+                VertexStreamCodec.Unpack(layout, streams, 2, ref mesh);
+                VertexLayout l = mesh.Layout;
+                Assert.That(l.HasTangents, Is.True);
+                for (int v = 0; v < 2; v++)
+                {
+                    for (int k = 0; k < 3; k++)
+                        Assert.That(mesh.Attributes[v * l.Stride + l.TangentOffset + k], Is.EqualTo(stream1[3 * v + k]), "vertex " + v + " tangent " + k);
+                    Assert.That(mesh.Attributes[v * l.Stride + l.TangentOffset + 3], Is.EqualTo(1f), "vertex " + v + " tangent w");
+                }
+            }
+            finally
+            {
+                mesh.Dispose();
+            }
+        }
+
         [Test]
         public void Pack_AttributeTheMeshLacks_WritesDefaultsAndZeroPadding()
         {
