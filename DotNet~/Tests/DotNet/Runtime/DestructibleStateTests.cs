@@ -281,9 +281,9 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
 
         // Fragments take the original's place in its hierarchy: the same parent and local position, rotation and
         // scale, so their meshes (in the original's local space) cover the original's world bounds; their masses add up
-        // to density x the world volume (the scale's determinant), with centres of mass inside the world bounds.
+        // to density x the world volume (the scale's determinant), and each body's centre of mass is its piece's.
         [Test]
-        public void Fragments_TakeTheOriginalsParentAndTransform_AndItsWorldVolume()
+        public void Fragments_TakeTheOriginalsParentAndTransform_WorldVolume_AndCentresOfMass()
         {
             var parent = new GameObject("parent");
             m_Created.Add(parent);
@@ -317,7 +317,11 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
                     max = math.max(max, w);
                 }
                 piece.Dispose();
-                mass += fragment.GetComponent<Rigidbody>().mass;
+                var body = fragment.GetComponent<Rigidbody>();
+                mass += body.mass;
+                // The body's centre of mass is the piece's, in the body's frame (position and rotation, no scale).
+                float3 centre = (float3)f.TransformPoint((Vector3)fragment.Piece.Mass.CenterOfMass);
+                Assert.That(math.distance((float3)body.worldCenterOfMass, centre), Is.LessThan(1e-4f), "centre of mass in the world");
             }
             Assert.That(mass, Is.EqualTo(density * 2f * 0.5f * 1.5f).Within(1e-3f * mass), "density x world volume");
             Assert.That(report.TotalMass, Is.EqualTo(mass).Within(1e-3f * mass));
