@@ -338,6 +338,47 @@ namespace RealtimeDestruction.Tests.DotNet.Runtime
                 "the fragments cover the original's world bounds, no more");
         }
 
+        // A material for the renderer: the stand-in Material has only Unity's copy constructor (no shaders here), so the
+        // first one is made without a constructor and given empty property tables.
+        static Material NewMaterial(string name)
+        {
+            var material = (Material)System.Runtime.CompilerServices.RuntimeHelpers.GetUninitializedObject(typeof(Material));
+            foreach (FieldInfo field in typeof(Material).GetFields(BindingFlags.Instance | BindingFlags.NonPublic))
+                if (field.FieldType.IsGenericType && field.FieldType.GetGenericTypeDefinition() == typeof(Dictionary<,>))
+                    field.SetValue(material, Activator.CreateInstance(field.FieldType));
+            material.name = name;
+            return material;
+        }
+
+        // A fragment's submeshes are the original's, then the cut faces: each original submesh keeps its own material
+        // and the cut faces get the interior one (a tinted copy of the first, the material naming none).
+        [Test]
+        public void Fragments_KeepEachSubMeshsMaterial_AndTheInteriorOneLast()
+        {
+            Destructible d = MakeBox(new float3(1f), Material(2, 0.01f));
+            var mesh = new Mesh { name = "two-material box" };
+            m_Created.Add(mesh);
+            MeshBuffers box = BoxShape.CreateWithAlternatingSubMeshes(new float3(1f), Allocator.Temp);
+            MeshBridge.Write(box, mesh);
+            box.Dispose();
+            d.GetComponent<MeshFilter>().sharedMesh = mesh;
+            Material first = NewMaterial("first"), second = NewMaterial("second");
+            d.GetComponent<MeshRenderer>().sharedMaterials = new[] { first, second };
+
+            FractureReport report = d.FractureImmediate(Vector3.zero, s_Down, 20f);
+            Assert.That(report, Is.Not.Null);
+            foreach (Fragment fragment in report.Fragments)
+            {
+                Material[] materials = fragment.GetComponent<MeshRenderer>().sharedMaterials;
+                Assert.That(fragment.GetComponent<MeshFilter>().sharedMesh.subMeshCount, Is.EqualTo(3), "two submeshes and the cut faces");
+                Assert.That(materials.Length, Is.EqualTo(3), "one material per submesh");
+                Assert.That(materials[0], Is.SameAs(first), "submesh 0");
+                Assert.That(materials[1], Is.SameAs(second), "submesh 1");
+                Assert.That(materials[2], Is.Not.Null.And.Not.SameAs(first).And.Not.SameAs(second), "the interior material");
+                Assert.That(materials[2].name, Is.EqualTo("first (interior)"));
+            }
+        }
+
         // Disabling the component mid-fracture drops the fracture (jobs completed, memory freed): intact again.
         [Test]
         public void DisabledWhileFracturing_DropsTheFracture_AndIsIntactAgain()
