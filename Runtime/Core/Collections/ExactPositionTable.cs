@@ -36,8 +36,11 @@ namespace RealtimeDestruction.Core
         public static int Find(int* slots, int mask, float3* positions, float3 p, out int slot)
         {
             slot = (int)(Hash(p) & (uint)mask);
+            // A full table (a broken caller) fails the checks instead of probing forever.
+            int probesLeft = mask + 1;
             while (true)
             {
+                KernelChecks.Step(ref probesLeft);
                 int j = slots[slot];
                 if (j < 0)
                     return -1;

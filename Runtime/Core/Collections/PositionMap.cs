@@ -75,8 +75,13 @@ namespace RealtimeDestruction.Core
             for (int id = 0; id < m_Points.Length; id++)
             {
                 int slot = (int)(ExactPositionTable.Hash(points[id]) & (uint)m_Mask);
+                // More points than slots (a broken caller) fails the checks instead of probing forever.
+                int probesLeft = capacity;
                 while (buckets[slot] >= 0)
+                {
+                    KernelChecks.Step(ref probesLeft);
                     slot = (slot + 1) & m_Mask;
+                }
                 buckets[slot] = id;
             }
         }
