@@ -80,21 +80,7 @@ namespace RealtimeDestruction.Core
         {
             if (mesh.Layout != batch.Layout)
                 return batch.Add(mesh) < 0 ? -1 : 0;
-            // The mesh's lists seen as a batch of one piece (no entry list: the merge reads the lists only).
-            var source = new MeshBatch
-            {
-                Layout = mesh.Layout,
-                Positions = mesh.Positions,
-                Attributes = mesh.Attributes,
-                Indices = mesh.Indices,
-                SubMeshes = mesh.SubMeshes,
-            };
-            var e = new MeshBatchEntry
-            {
-                VertexCount = mesh.Positions.Length,
-                IndexCount = mesh.Indices.Length,
-                SubMeshCount = mesh.SubMeshes.Length,
-            };
+            var source = OnePieceView(mesh, out MeshBatchEntry e);
             if (!(SubMeshesInOrder(source, e) && MergePiece(source, e, onlySubMesh, ref s)))
             {
                 batch.Add(mesh);
@@ -178,12 +164,17 @@ namespace RealtimeDestruction.Core
             return false;
         }
 
-        /// <summary><see cref="HasPlanarRegion(in MeshBatch, int, int, ref PlanarMergeScratch)"/> of
-        /// <paramref name="mesh"/> (valid) as a batch's one piece, in any of its submeshes: the same answer as for
-        /// that piece with empty submeshes appended, excepting one of those.</summary>
-        public static bool HasPlanarRegion(in MeshBuffers mesh, ref PlanarMergeScratch s)
+        // The mesh's lists seen as a batch of one piece, its entry in `entry` (no entry list: the merge reads the lists
+        // only).
+        static MeshBatch OnePieceView(in MeshBuffers mesh, out MeshBatchEntry entry)
         {
-            var source = new MeshBatch
+            entry = new MeshBatchEntry
+            {
+                VertexCount = mesh.Positions.Length,
+                IndexCount = mesh.Indices.Length,
+                SubMeshCount = mesh.SubMeshes.Length,
+            };
+            return new MeshBatch
             {
                 Layout = mesh.Layout,
                 Positions = mesh.Positions,
@@ -191,12 +182,14 @@ namespace RealtimeDestruction.Core
                 Indices = mesh.Indices,
                 SubMeshes = mesh.SubMeshes,
             };
-            var e = new MeshBatchEntry
-            {
-                VertexCount = mesh.Positions.Length,
-                IndexCount = mesh.Indices.Length,
-                SubMeshCount = mesh.SubMeshes.Length,
-            };
+        }
+
+        /// <summary><see cref="HasPlanarRegion(in MeshBatch, int, int, ref PlanarMergeScratch)"/> of
+        /// <paramref name="mesh"/> (valid) as a batch's one piece, in any of its submeshes: the same answer as for
+        /// that piece with empty submeshes appended, excepting one of those.</summary>
+        public static bool HasPlanarRegion(in MeshBuffers mesh, ref PlanarMergeScratch s)
+        {
+            var source = OnePieceView(mesh, out MeshBatchEntry e);
             if (!SubMeshesInOrder(source, e) || PlanarRegionFinder.FindRegions(source, e, -1, false, ref s) == 0)
                 return false;
             for (int r = 0; r < s.Regions.Length; r++)
