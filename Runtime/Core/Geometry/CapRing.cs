@@ -27,7 +27,8 @@ namespace RealtimeDestruction.Core
         /// reflex corner on its edge), no ear.</summary>
         public const int Strict = 0, Relaxed = 1, None = 2;
 
-        // Entries outside the ear's box the search steps over one by one before it jumps (EarLevel).
+        // EarLevel steps over up to k_StepsBeforeJump - 1 entries in a row outside the ear's box one by one, and jumps
+        // at the next: a step costs far less than a jump's search, and most runs outside the box are short.
         const int k_StepsBeforeJump = 16;
 
         public float2 At(int node) => Working(P, Point, node, Sign);
@@ -98,8 +99,8 @@ namespace RealtimeDestruction.Core
         /// reflex corner lies strictly inside; else <see cref="None"/>. <paramref name="blocker"/>: for None the reflex
         /// corner found inside (-1 when the corner itself is not convex), for Relaxed the first reflex corner found on
         /// the ear's boundary (-1 when only the sliver test relaxed it), for Strict -1.</summary>
-        // Kept out of line: inlined into the clipping loops, the .NET JIT's code for them ran the whole clipping about
-        // twice as slow (measured on the bunny's cap); one call per ear test costs little.
+        // Kept out of line: inlined into the clipping loops, it makes the .NET JIT's code for those loops about twice as
+        // slow on large caps; one call per ear test costs little.
         [MethodImpl(MethodImplOptions.NoInlining)]
         public int EarLevel(int ear, double areaEpsilon, out int blocker)
         {
