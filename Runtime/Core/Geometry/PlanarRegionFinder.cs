@@ -23,11 +23,13 @@ namespace RealtimeDestruction.Core
             int triangleCount = e.IndexCount / 3;
             if (triangleCount < 2 || onlySubMesh >= e.SubMeshCount)
                 return -1;
-            float3* p = batch.Positions.GetUnsafePtr() + e.VertexStart;
-            float* attributes = batch.Attributes.GetUnsafePtr() + (long)e.VertexStart * batch.Layout.Stride;
+            // Read-only pointers: the batch may be a job's [ReadOnly] input (InputPlanarJob, generation 1's parent), and
+            // the search only reads it.
+            float3* p = batch.Positions.GetUnsafeReadOnlyPtr() + e.VertexStart;
+            float* attributes = batch.Attributes.GetUnsafeReadOnlyPtr() + (long)e.VertexStart * batch.Layout.Stride;
             int stride = batch.Layout.Stride;
-            int* tri = batch.Indices.GetUnsafePtr() + e.IndexStart;
-            SubMeshRange* ranges = batch.SubMeshes.GetUnsafePtr() + e.SubMeshStart;
+            int* tri = batch.Indices.GetUnsafeReadOnlyPtr() + e.IndexStart;
+            SubMeshRange* ranges = batch.SubMeshes.GetUnsafeReadOnlyPtr() + e.SubMeshStart;
             int vertexCount = e.VertexCount;
             // The triangles searched for regions: [tFirst, tEnd), one submesh's or all (the submeshes are in order).
             int tFirst = 0, tEnd = triangleCount;
