@@ -34,17 +34,7 @@ namespace RealtimeDestruction.Core
         // The first entry from `from` on whose code is at least `code`.
         public int LowerBound(uint code, int from = 0)
         {
-            ulong key = (ulong)code << 32;
-            int lo = from, hi = Count;
-            while (lo < hi)
-            {
-                int mid = (lo + hi) >> 1;
-                if (Sorted[mid] < key)
-                    lo = mid + 1;
-                else
-                    hi = mid;
-            }
-            return lo;
+            return LowerBound((ulong)code << 32, from, Count);
         }
 
         // The first entry from `from` on whose code is at least `code`, as LowerBound, found by doubling steps from
@@ -60,8 +50,12 @@ namespace RealtimeDestruction.Core
                 hi += step;
                 step <<= 1;
             }
-            if (hi > Count)
-                hi = Count;
+            return LowerBound(key, lo, math.min(hi, Count));
+        }
+
+        // The first entry in [lo, hi) whose key is at least `key` (hi when none is), by binary search.
+        int LowerBound(ulong key, int lo, int hi)
+        {
             while (lo < hi)
             {
                 int mid = (lo + hi) >> 1;
