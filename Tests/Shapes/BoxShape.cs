@@ -14,6 +14,21 @@ namespace RealtimeDestruction.Core
     /// </summary>
     public static class BoxShape
     {
+        /// <summary>The outward normal and the tangent (+u) of face <paramref name="face"/>, in the order +X, -X, +Y,
+        /// -Y, +Z, -Z; the face's +v is cross(normal, tangent).</summary>
+        public static void FaceFrame(int face, out float3 normal, out float3 tangent)
+        {
+            switch (face)
+            {
+                case 0: normal = new float3(1, 0, 0); tangent = new float3(0, 0, -1); break;
+                case 1: normal = new float3(-1, 0, 0); tangent = new float3(0, 0, 1); break;
+                case 2: normal = new float3(0, 1, 0); tangent = new float3(1, 0, 0); break;
+                case 3: normal = new float3(0, -1, 0); tangent = new float3(1, 0, 0); break;
+                case 4: normal = new float3(0, 0, 1); tangent = new float3(1, 0, 0); break;
+                default: normal = new float3(0, 0, -1); tangent = new float3(-1, 0, 0); break;
+            }
+        }
+
         /// <summary>A box of <paramref name="size"/> (each component &gt; 0) with one submesh.</summary>
         public static MeshBuffers Create(float3 size, AllocatorManager.AllocatorHandle allocator)
         {
@@ -61,16 +76,7 @@ namespace RealtimeDestruction.Core
         // cross(t, b) = n.
         static void AddFace(ref ShapeBuilder builder, float3 half, int face)
         {
-            float3 n, t;
-            switch (face)
-            {
-                case 0: n = new float3(1, 0, 0); t = new float3(0, 0, -1); break;
-                case 1: n = new float3(-1, 0, 0); t = new float3(0, 0, 1); break;
-                case 2: n = new float3(0, 1, 0); t = new float3(1, 0, 0); break;
-                case 3: n = new float3(0, -1, 0); t = new float3(1, 0, 0); break;
-                case 4: n = new float3(0, 0, 1); t = new float3(1, 0, 0); break;
-                default: n = new float3(0, 0, -1); t = new float3(-1, 0, 0); break;
-            }
+            FaceFrame(face, out float3 n, out float3 t);
             float3 b = math.cross(n, t);
             // Components of n, t, b are -1, 0 or 1, so every corner is exactly +-half on each axis.
             float3 p0 = half * (n - t - b);

@@ -25,16 +25,7 @@ namespace RealtimeDestruction.Tests.Core.Fracture
             float3 half = new float3(1f);
             for (int face = 0; face < 6; face++)
             {
-                float3 n, t;
-                switch (face)
-                {
-                    case 0: n = new float3(1, 0, 0); t = new float3(0, 0, -1); break;
-                    case 1: n = new float3(-1, 0, 0); t = new float3(0, 0, 1); break;
-                    case 2: n = new float3(0, 1, 0); t = new float3(1, 0, 0); break;
-                    case 3: n = new float3(0, -1, 0); t = new float3(1, 0, 0); break;
-                    case 4: n = new float3(0, 0, 1); t = new float3(1, 0, 0); break;
-                    default: n = new float3(0, 0, -1); t = new float3(-1, 0, 0); break;
-                }
+                BoxShape.FaceFrame(face, out float3 n, out float3 t);
                 float3 b = math.cross(n, t);
                 float3 p0 = half * (n - t - b), p1 = half * (n + t - b), p2 = half * (n + t + b), p3 = half * (n - t + b);
                 if (face != 2)
