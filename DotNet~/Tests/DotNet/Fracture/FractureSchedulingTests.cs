@@ -123,17 +123,7 @@ namespace RealtimeDestruction.Tests.DotNet.Fracture
             var settings = Settings(sphere);
             for (int i = 0; i < 3; i++)
                 operation.Run(sphere, settings).CompleteInPlace();
-            // The least of three warm fractures, as in the large sphere's test below: a fracture that allocates does
-            // so on every run, while the runtime may allocate once on this thread during any of them.
-            long allocated = long.MaxValue;
-            int pieces = 0;
-            for (int i = 0; i < 3; i++)
-            {
-                long before = System.GC.GetAllocatedBytesForCurrentThread();
-                operation.Run(sphere, settings);
-                pieces = operation.CompleteInPlace().Count;
-                allocated = System.Math.Min(allocated, System.GC.GetAllocatedBytesForCurrentThread() - before);
-            }
+            WarmFractureAllocations.LeastOfThree(operation, sphere, settings, out long allocated, out _, out int pieces);
             operation.Dispose();
             sphere.Dispose();
             Assert.That(pieces, Is.GreaterThan(8));
@@ -155,20 +145,7 @@ namespace RealtimeDestruction.Tests.DotNet.Fracture
             var operation = new FractureOperation();
             for (int i = 0; i < 3; i++)
                 operation.Run(sphere, settings).CompleteInPlace();
-            // The least of three warm fractures: a fracture that allocates does so on every run, while the runtime may
-            // allocate a few kilobytes on the calling thread once, in one-off work of its own (such as tiered
-            // compilation).
-            int pieces = 0, made = int.MaxValue;
-            long allocated = long.MaxValue;
-            for (int i = 0; i < 3; i++)
-            {
-                int mark = UnityStandIns.NativeLeakTracker.Mark();
-                long before = System.GC.GetAllocatedBytesForCurrentThread();
-                operation.Run(sphere, settings);
-                pieces = operation.CompleteInPlace().Count;
-                allocated = System.Math.Min(allocated, System.GC.GetAllocatedBytesForCurrentThread() - before);
-                made = System.Math.Min(made, UnityStandIns.NativeLeakTracker.Mark() - mark);
-            }
+            WarmFractureAllocations.LeastOfThree(operation, sphere, settings, out long allocated, out int made, out int pieces);
             operation.Dispose();
             sphere.Dispose();
             Assert.That(pieces, Is.EqualTo(32));

@@ -82,17 +82,7 @@ namespace RealtimeDestruction.Tests.DotNet.Fracture
             var settings = Settings(sphere, 32);
             for (int i = 0; i < 3; i++)
                 operation.Run(sphere, settings).CompleteInPlace();
-            // The least of three warm fractures, as the plane fracture's test takes it: a fracture that allocates does
-            // so on every run, while the runtime may allocate once on this thread during any of them.
-            long allocated = long.MaxValue;
-            int pieces = 0;
-            for (int i = 0; i < 3; i++)
-            {
-                long before = System.GC.GetAllocatedBytesForCurrentThread();
-                operation.Run(sphere, settings);
-                pieces = operation.CompleteInPlace().Count;
-                allocated = System.Math.Min(allocated, System.GC.GetAllocatedBytesForCurrentThread() - before);
-            }
+            WarmFractureAllocations.LeastOfThree(operation, sphere, settings, out long allocated, out _, out int pieces);
             operation.Dispose();
             sphere.Dispose();
             Assert.That(pieces, Is.GreaterThan(16));
