@@ -226,6 +226,31 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             }
         }
 
+        // A closed box whose every mass property is a finite float, though their sum is not: volume 2.16e38 and
+        // three moments of 1.3e38 each. Nothing in the fallback's contract (open, non-manifold, misoriented or of
+        // non-positive volume) applies, so the values are the mesh's own.
+        [Test]
+        [Ignore("bug: MassPropertiesCalculator.IsFinite sums the terms in float, so finite terms whose sum overflows count as non-finite and a closed mesh falls back to its box")]
+        public void FiniteTermsWhoseSumOverflowsAFloat_AreTheMeshsOwn()
+        {
+            const float side = 6e12f;
+            MeshBuffers box = BoxShape.Create(new float3(side), Allocator.Persistent);
+            try
+            {
+                MassProperties m = MassPropertiesCalculator.Compute(box, 1e-25f, 0f, Allocator.Persistent);
+                double volume = (double)side * side * side;
+                double moment = 1e-25 * volume * side * side / 6.0;
+                Assert.That(m.Volume, Is.EqualTo(volume).Within(1e-5 * volume));
+                Assert.That((double)m.InertiaDiagonal.x, Is.EqualTo(moment).Within(1e-5 * moment), "a finite moment");
+                Assert.That(float.IsInfinity(m.Volume + 3f * m.InertiaDiagonal.x), Is.True, "the terms' sum overflows");
+                Assert.That(m.IsFallback, Is.False, "a closed, outward, positive-volume mesh");
+            }
+            finally
+            {
+                box.Dispose();
+            }
+        }
+
         [Test]
         public void EmptyOrUncreatedMesh_IsTheEmptyFallback()
         {
