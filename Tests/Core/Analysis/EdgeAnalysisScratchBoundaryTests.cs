@@ -71,7 +71,26 @@ namespace RealtimeDestruction.Tests.Core.Analysis
                 ArrayMesh.Create(
                     new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f, 1f, 0f), new float3(0f, 0f, 1f), new float3(5f) },
                     new[] { 0, 1, 2, 0, 1, 3, 1, 0, 2, 2, 2, 3, 0, 1, 3 }, Allocator.Persistent),
+                CubeWithATrailingPartialTriangle(),
             };
+        }
+
+        // The unit cube's 8 corners and 12 triangles, then a partial triangle (7, 1) whose third index, 2, lies in the
+        // list's capacity just past its length: read as a 13th triangle it would open three edges of the cube.
+        static MeshBuffers CubeWithATrailingPartialTriangle()
+        {
+            int[] cube = ArrayMesh.CubeIndices;
+            var indices = new int[cube.Length + 2];
+            System.Array.Copy(cube, indices, cube.Length);
+            indices[cube.Length] = 7;
+            indices[cube.Length + 1] = 1;
+            var positions = new float3[8];
+            for (int i = 0; i < 8; i++)
+                positions[i] = new float3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+            MeshBuffers mesh = ArrayMesh.Create(positions, indices, Allocator.Persistent);
+            mesh.Indices.Capacity = 64;
+            mesh.Indices.GetUnsafePtr()[indices.Length] = 2;
+            return mesh;
         }
 
         static EdgeReport Report(int triangles, int degenerate, int welded, int used, int edges, int boundary,
@@ -88,13 +107,14 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         // The meshes' reports, from their known topology: the box's 8 corners, 18 edges and 12 triangles; the
         // icosphere of 2 subdivisions, V = 162, E = 480, F = 320; the 12 x 8 torus, V = 96, E = 288, F = 192 (genus 1);
         // the open mesh's edge 0-1 used by four triangles (three of them 0 -> 1), 1-2 and 0-2 once each way, 1-3
-        // and 0-3 twice the same way.
+        // and 0-3 twice the same way; the cube with a trailing partial triangle, the cube's.
         static readonly EdgeReport[] k_Expected =
         {
             Report(12, 0, 8, 8, 18, 0, 0, 0, 1),
             Report(320, 0, 162, 162, 480, 0, 0, 0, 1),
             Report(192, 0, 96, 96, 288, 0, 0, 0, 1),
             Report(5, 1, 5, 4, 5, 0, 1, 3, 1),
+            Report(12, 0, 8, 8, 18, 0, 0, 0, 1),
         };
 
         // Expected reports are literals, not a fresh analysis: an analysis that overruns a list crashes when its

@@ -52,6 +52,41 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             }
         }
 
+        // The cube's 36 indices, a trailing partial triangle (7, 1) and, past the index count, a 2 that would complete
+        // it: the triangle (7, 1, 2) is valid and adds 1/6 to the volume, so a loop that runs one triangle too far, or
+        // reads past the count, changes every measure.
+        [Test]
+        public void TrailingPartialTriangle_AndTheIndicesPastTheCount_AreNotRead()
+        {
+            int[] cube = ArrayMesh.CubeIndices;
+            var indices = new int[cube.Length + 3];
+            System.Array.Copy(cube, indices, cube.Length);
+            indices[cube.Length] = 7;
+            indices[cube.Length + 1] = 1;
+            indices[cube.Length + 2] = 2;
+            int count = cube.Length + 2;
+            float3[] positions = CubeAndFarPoint();
+            fixed (float3* p = positions)
+            fixed (int* idx = indices)
+            {
+                Assert.That(MeshStats.SignedVolume(p, 8, idx, count), Is.EqualTo(1.0).Within(1e-12));
+                Assert.That(MeshStats.SurfaceArea(p, 8, idx, count), Is.EqualTo(6.0).Within(1e-12));
+                MassProperties m = MassPropertiesCalculator.FromSurface(p, 8, idx, count, 1f);
+                Assert.That(m.Volume, Is.EqualTo(1f).Within(1e-6f));
+                Assert.That(math.distance(m.CenterOfMass, new float3(0.5f)), Is.LessThan(1e-6f));
+                Assert.That(m.InertiaDiagonal.x, Is.EqualTo(1f / 6f).Within(1e-6f));
+                EdgeReport report = MeshStats.AnalyzeEdges(p, 8, idx, count, 0f, Allocator.Persistent);
+                Assert.That(report.TriangleCount, Is.EqualTo(12));
+                Assert.That(report.EdgeCount, Is.EqualTo(18));
+                Assert.That(report.IsClosedAndOriented, Is.True);
+                Assert.That(report.Genus, Is.EqualTo(0));
+                // The ninth position, the far point, lies past the count the bounds are given.
+                Aabb bounds = MeshStats.Bounds(p, 8);
+                Assert.That(bounds.Min, Is.EqualTo(new float3(0f)));
+                Assert.That(bounds.Max, Is.EqualTo(new float3(1f)));
+            }
+        }
+
         // The reference point of the integrals is the first valid triangle's corner: an invalid first triangle is
         // skipped, and the result is the cube's.
         [Test]
