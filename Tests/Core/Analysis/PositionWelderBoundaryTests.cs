@@ -80,6 +80,35 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             }
         }
 
+        // Pairs apart along one axis only, at offsets of the pair's start across a grid cell: 1.5 tolerances apart
+        // never weld (each axis' difference counts, squared, towards the distance), 0.9 tolerances apart always do.
+        [Test]
+        public void PairsApartAlongOneAxis_WeldExactlyWithinTheTolerance([Values(0, 1, 2)] int axis)
+        {
+            const float tolerance = 0.01f;
+            const int starts = 16;
+            var points = new float3[3 * starts];
+            for (int k = 0; k < starts; k++)
+            {
+                // Rows 10 apart; along the axis the starts step over a little more than one cell.
+                var start = new float3(k * 10f, 0.3f, -0.7f);
+                start[axis] += k * 0.0014f;
+                float3 far = start, near = start;
+                far[axis] += 1.5f * tolerance;
+                near[axis] -= 0.9f * tolerance;
+                points[3 * k] = start;
+                points[3 * k + 1] = far;
+                points[3 * k + 2] = near;
+            }
+            int[] ids = Weld(points, tolerance, out int unique);
+            for (int k = 0; k < starts; k++)
+            {
+                Assert.That(ids[3 * k + 1], Is.Not.EqualTo(ids[3 * k]), "1.5 tolerances apart, start " + k);
+                Assert.That(ids[3 * k + 2], Is.EqualTo(ids[3 * k]), "0.9 tolerances apart, start " + k);
+            }
+            Assert.That(unique, Is.EqualTo(2 * starts));
+        }
+
         // Pairs 0.004 apart along y at a spacing of 0.5, all in one column of cells (same x and z cell): the table of
         // cells is full of keys that differ in y alone, so a lookup that matched on part of a key would join the
         // wrong cell's list and miss pairs.
