@@ -52,23 +52,30 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             }
         }
 
-        // The cube's 36 indices, a trailing partial triangle (7, 1) and, past the index count, a 2 that would complete
-        // it: the triangle (7, 1, 2) is valid and adds 1/6 to the volume, so a loop that runs one triangle too far, or
-        // reads past the count, changes every measure.
+        // The cube's 36 indices between guards: before them three valid indices (5, 6, 3), after them a trailing
+        // partial triangle (7, 1) and, past the index count, a 2 that would complete it. The triangle (7, 1, 2) is
+        // valid and adds 1/6 to the volume, and a corner read before the start takes a guard, so a loop that runs one
+        // triangle too far, reads past the count or before the start changes every measure (and reads only this
+        // array, so it fails as an assertion).
         [Test]
-        public void TrailingPartialTriangle_AndTheIndicesPastTheCount_AreNotRead()
+        public void IndicesBeforeTheStartAndPastTheCount_AreNotRead()
         {
             int[] cube = ArrayMesh.CubeIndices;
-            var indices = new int[cube.Length + 3];
-            System.Array.Copy(cube, indices, cube.Length);
-            indices[cube.Length] = 7;
-            indices[cube.Length + 1] = 1;
-            indices[cube.Length + 2] = 2;
+            const int guards = 3;
+            var indices = new int[guards + cube.Length + 3];
+            indices[0] = 5;
+            indices[1] = 6;
+            indices[2] = 3;
+            System.Array.Copy(cube, 0, indices, guards, cube.Length);
+            indices[guards + cube.Length] = 7;
+            indices[guards + cube.Length + 1] = 1;
+            indices[guards + cube.Length + 2] = 2;
             int count = cube.Length + 2;
             float3[] positions = CubeAndFarPoint();
             fixed (float3* p = positions)
-            fixed (int* idx = indices)
+            fixed (int* all = indices)
             {
+                int* idx = all + guards;
                 Assert.That(MeshStats.SignedVolume(p, 8, idx, count), Is.EqualTo(1.0).Within(1e-12));
                 Assert.That(MeshStats.SurfaceArea(p, 8, idx, count), Is.EqualTo(6.0).Within(1e-12));
                 MassProperties m = MassPropertiesCalculator.FromSurface(p, 8, idx, count, 1f);
