@@ -6,6 +6,7 @@ using NUnit.Framework;
 using RealtimeDestruction.Core;
 using RealtimeDestruction.Tests.Core.Fixtures;
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Tests.Core.Analysis
@@ -265,6 +266,27 @@ namespace RealtimeDestruction.Tests.Core.Analysis
             finally
             {
                 huge.Dispose();
+            }
+        }
+
+        // A cube of side 10 at density 1e36: its volume (1000) and centre are finite, its mass (1e39) and moments
+        // overflow to +infinity, with no NaN among the terms. An infinite value is not the mesh's own.
+        [Test]
+        public void MassBeyondFloatRange_FallsBackToTheBox()
+        {
+            MeshBuffers box = BoxShape.Create(new float3(10f), Allocator.Persistent);
+            try
+            {
+                MassProperties exact = MassPropertiesCalculator.FromSurface((float3*)box.Positions.GetUnsafeReadOnlyPtr(),
+                    box.VertexCount, (int*)box.Indices.GetUnsafeReadOnlyPtr(), box.IndexCount, 1e36f);
+                Assert.That(exact.Volume, Is.EqualTo(1000f).Within(1e-3f), "the volume is a float");
+                Assert.That(float.IsPositiveInfinity(exact.Mass), Is.True, "the mass is not");
+                MassProperties m = MassPropertiesCalculator.Compute(box, 1e36f, 0f, Allocator.Persistent);
+                Assert.That(m.IsFallback, Is.True, "an infinite mass is no solid's");
+            }
+            finally
+            {
+                box.Dispose();
             }
         }
 
