@@ -44,17 +44,18 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         }
 
         [Test]
-        public void Weld_WritesExactlyCountIds([Values(0f, 0.01f)] float tolerance)
+        public void Weld_WritesExactlyCountIds([Values(0f, 0.01f)] float tolerance, [Values(-12345, 4)] int sentinel)
         {
             // The buffers go on past `count`: a copy of point 0 and a sentinel id, which a weld reading or writing one
-            // element too far would use or overwrite.
+            // element too far would use or overwrite. A sentinel of 4, the count, is what a stage reading one parent
+            // too far takes for a root of its own, so it joins point 0's cluster and overwrites the sentinel.
             var positions = new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f), new float3(0.005f, 0f, 0f), new float3(0f) };
-            var ids = new[] { -7, -7, -7, -7, -12345 };
+            var ids = new[] { -7, -7, -7, -7, sentinel };
             int unique;
             fixed (float3* p = positions)
             fixed (int* i = ids)
                 unique = PositionWelder.Weld(p, 4, tolerance, i, Allocator.Persistent);
-            Assert.That(ids[4], Is.EqualTo(-12345), "nothing written past the count");
+            Assert.That(ids[4], Is.EqualTo(sentinel), "nothing written past the count");
             Assert.That(unique, Is.EqualTo(tolerance > 0f ? 2 : 3));
             Assert.That(ids[0], Is.EqualTo(0));
             Assert.That(ids[2], Is.EqualTo(0));
