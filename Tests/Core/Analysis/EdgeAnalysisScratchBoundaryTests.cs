@@ -67,11 +67,14 @@ namespace RealtimeDestruction.Tests.Core.Analysis
                 BoxShape.Create(new float3(1f, 2f, 3f), Allocator.Persistent),
                 IcosphereShape.Create(1f, 2, Allocator.Persistent),
                 TorusShape.Create(2f, 0.5f, 12, 8, Allocator.Persistent),
-                // Open and non-manifold, with a degenerate triangle and an unused vertex.
+                // Open and non-manifold, with an unused vertex and three degenerate triangles, one per pair of
+                // corners that can coincide (first and second, second and third, third and first).
                 ArrayMesh.Create(
                     new[] { new float3(0f), new float3(1f, 0f, 0f), new float3(0f, 1f, 0f), new float3(0f, 0f, 1f), new float3(5f) },
-                    new[] { 0, 1, 2, 0, 1, 3, 1, 0, 2, 2, 2, 3, 0, 1, 3 }, Allocator.Persistent),
+                    new[] { 0, 1, 2, 0, 1, 3, 1, 0, 2, 2, 2, 3, 0, 1, 3, 1, 3, 3, 3, 0, 3 }, Allocator.Persistent),
                 CubeWithATrailingPartialTriangle(),
+                // No vertices: the one triangle is invalid.
+                ArrayMesh.Create(new float3[0], new[] { 0, 1, 2 }, Allocator.Persistent),
             };
         }
 
@@ -107,14 +110,16 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         // The meshes' reports, from their known topology: the box's 8 corners, 18 edges and 12 triangles; the
         // icosphere of 2 subdivisions, V = 162, E = 480, F = 320; the 12 x 8 torus, V = 96, E = 288, F = 192 (genus 1);
         // the open mesh's edge 0-1 used by four triangles (three of them 0 -> 1), 1-2 and 0-2 once each way, 1-3
-        // and 0-3 twice the same way; the cube with a trailing partial triangle, the cube's.
+        // and 0-3 twice the same way; the cube with a trailing partial triangle, the cube's; no vertices, one invalid
+        // triangle and nothing else.
         static readonly EdgeReport[] k_Expected =
         {
             Report(12, 0, 8, 8, 18, 0, 0, 0, 1),
             Report(320, 0, 162, 162, 480, 0, 0, 0, 1),
             Report(192, 0, 96, 96, 288, 0, 0, 0, 1),
-            Report(5, 1, 5, 4, 5, 0, 1, 3, 1),
+            Report(7, 3, 5, 4, 5, 0, 1, 3, 1),
             Report(12, 0, 8, 8, 18, 0, 0, 0, 1),
+            new EdgeReport { TriangleCount = 1, InvalidTriangles = 1 },
         };
 
         // Expected reports are literals, not a fresh analysis: an analysis that overruns a list crashes when its
