@@ -153,6 +153,21 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         }
 
         [Test]
+        public void MeshNeverCreated_IsNotClosed_AndHasAnEmptyReport()
+        {
+            var scratch = new EdgeAnalysisScratch(Allocator.Persistent);
+            try
+            {
+                Assert.That(MeshStats.IsClosedAndOrientedExact(default(MeshBuffers), ref scratch), Is.False);
+                Assert.That(MeshStats.AnalyzeEdgesExact(default(MeshBuffers), ref scratch), Is.EqualTo(default(EdgeReport)));
+            }
+            finally
+            {
+                scratch.Dispose();
+            }
+        }
+
+        [Test]
         public void FreshAnalysis_GivesTheKnownReports()
         {
             MeshBuffers[] meshes = Meshes();
