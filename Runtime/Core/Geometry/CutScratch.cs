@@ -54,6 +54,11 @@ namespace RealtimeDestruction.Core
         internal CapScratch Cap;
         // One vertex's attributes while it is built.
         internal NativeList<float> VertexTemp;
+        // After a cut that wrote both sides (CutStatus.Cut): per side (positive, negative), how many of its vertices
+        // the submeshes before the interior one use. The emission numbers a side's vertices in the order its
+        // triangles first use them, submesh by submesh, so those are vertices [0, count) and no earlier submesh uses
+        // a later one (PlanarRegionMerger's search needs no pass over their indices to know it).
+        internal NativeList<int> LeadingVertexCounts;
 
         public CutScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -92,6 +97,8 @@ namespace RealtimeDestruction.Core
             CapTriangles = new NativeList<int3>(64, allocator);
             Cap = new CapScratch(allocator);
             VertexTemp = new NativeList<float>(16, allocator);
+            LeadingVertexCounts = new NativeList<int>(2, allocator);
+            LeadingVertexCounts.Resize(2, NativeArrayOptions.ClearMemory);
         }
 
         public bool IsCreated => Distance.IsCreated;
@@ -135,6 +142,7 @@ namespace RealtimeDestruction.Core
             CapTriangles.Dispose();
             Cap.Dispose();
             VertexTemp.Dispose();
+            LeadingVertexCounts.Dispose();
         }
     }
 }

@@ -17,6 +17,16 @@ namespace RealtimeDestruction.Core
         // unchecked and listed in s.Deferred.
         public static int FindRegions(in MeshBatch batch, in MeshBatchEntry e, int onlySubMesh, bool deferClean, ref PlanarMergeScratch s)
         {
+            return FindRegions(batch, e, onlySubMesh, deferClean, -1, ref s);
+        }
+
+        // As above. leadingVertices, when not negative and onlySubMesh is the last submesh: the piece's vertices are
+        // numbered in the order its triangles first use them, submesh by submesh (a plane cut's side, as PlaneCutter
+        // writes it), and the submeshes before onlySubMesh use vertices [0, leadingVertices): the highest of their
+        // indices is leadingVertices - 1, which the search then takes without a pass over them.
+        public static int FindRegions(in MeshBatch batch, in MeshBatchEntry e, int onlySubMesh, bool deferClean,
+            int leadingVertices, ref PlanarMergeScratch s)
+        {
             s.Regions.Clear();
             s.Boundary.Clear();
             s.Deferred.Clear();
@@ -58,12 +68,17 @@ namespace RealtimeDestruction.Core
                 int lowest = int.MaxValue, highestOther = -1;
                 for (int i = 3 * tFirst; i < 3 * tEnd; i++)
                     lowest = math.min(lowest, tri[i]);
-                for (int sm = 0; sm < e.SubMeshCount; sm++)
+                if (leadingVertices >= 0 && onlySubMesh == e.SubMeshCount - 1)
+                    highestOther = leadingVertices - 1;
+                else
                 {
-                    if (sm == onlySubMesh)
-                        continue;
-                    for (int j = ranges[sm].IndexStart; j < ranges[sm].IndexStart + ranges[sm].IndexCount; j++)
-                        highestOther = math.max(highestOther, tri[j]);
+                    for (int sm = 0; sm < e.SubMeshCount; sm++)
+                    {
+                        if (sm == onlySubMesh)
+                            continue;
+                        for (int j = ranges[sm].IndexStart; j < ranges[sm].IndexStart + ranges[sm].IndexCount; j++)
+                            highestOther = math.max(highestOther, tri[j]);
+                    }
                 }
                 if (highestOther < lowest)
                     first = lowest;

@@ -45,6 +45,18 @@ namespace RealtimeDestruction.Core
         /// are kept as they are, and cost one pass over their indices.</summary>
         public static int Simplify(ref MeshBatch batch, int firstPiece, int onlySubMesh, ref PlanarMergeScratch s)
         {
+            return Simplify(ref batch, firstPiece, onlySubMesh, -1, ref s);
+        }
+
+        /// <summary>As <see cref="Simplify(ref MeshBatch, int, int, ref PlanarMergeScratch)"/>, where piece
+        /// <paramref name="firstPiece"/>, when <paramref name="firstLeadingVertices"/> is not negative, is a plane cut's
+        /// side as <see cref="PlaneCutter"/> wrote it, <paramref name="firstLeadingVertices"/> being the number of its
+        /// vertices the submeshes before <paramref name="onlySubMesh"/> use (<see cref="CutScratch"/>'s
+        /// LeadingVertexCounts): then the search reads no index of those submeshes to know which vertices are the
+        /// searched submesh's own. The same pieces either way.</summary>
+        public static int Simplify(ref MeshBatch batch, int firstPiece, int onlySubMesh, int firstLeadingVertices,
+            ref PlanarMergeScratch s)
+        {
             if (firstPiece >= batch.Count)
                 return 0;
             MeshBatchEntry first = batch.Entries[firstPiece];
@@ -54,7 +66,8 @@ namespace RealtimeDestruction.Core
             {
                 MeshBatchEntry e = batch.Entries[k];
                 // Without dropping shared points when that fails: the regions' interior points still go.
-                bool changed = SubMeshesInOrder(batch, e) && MergePiece(batch, e, onlySubMesh, ref s);
+                int leading = k == firstPiece ? firstLeadingVertices : -1;
+                bool changed = SubMeshesInOrder(batch, e) && MergePiece(batch, e, onlySubMesh, leading, ref s);
                 int indexCount = e.IndexCount;
                 if (changed)
                     Rewrite(ref batch, ref e, vCursor, iCursor, ref s);
@@ -78,10 +91,19 @@ namespace RealtimeDestruction.Core
         /// (-1, with nothing appended, for a mesh of another layout, as <see cref="MeshBatch.Add"/>).</summary>
         public static int AppendSimplified(ref MeshBatch batch, in MeshBuffers mesh, int onlySubMesh, ref PlanarMergeScratch s)
         {
+            return AppendSimplified(ref batch, mesh, onlySubMesh, -1, ref s);
+        }
+
+        /// <summary>As <see cref="AppendSimplified(ref MeshBatch, in MeshBuffers, int, ref PlanarMergeScratch)"/>, for a
+        /// plane cut's side as <see cref="PlaneCutter"/> wrote it when <paramref name="leadingVertices"/> is not
+        /// negative (see <see cref="Simplify(ref MeshBatch, int, int, int, ref PlanarMergeScratch)"/>).</summary>
+        public static int AppendSimplified(ref MeshBatch batch, in MeshBuffers mesh, int onlySubMesh, int leadingVertices,
+            ref PlanarMergeScratch s)
+        {
             if (mesh.Layout != batch.Layout)
                 return batch.Add(mesh) < 0 ? -1 : 0;
             var source = OnePieceView(mesh, out MeshBatchEntry e);
-            if (!(SubMeshesInOrder(source, e) && MergePiece(source, e, onlySubMesh, ref s)))
+            if (!(SubMeshesInOrder(source, e) && MergePiece(source, e, onlySubMesh, leadingVertices, ref s)))
             {
                 batch.Add(mesh);
                 return 0;
@@ -201,10 +223,11 @@ namespace RealtimeDestruction.Core
         // Fills s.NewIndices with the piece's new index buffer, submesh by submesh (s.SubMeshCounts); false when
         // nothing changes. The regions (of submesh onlySubMesh only, when it is >= 0) are found and checked once;
         // their triangles are written first with the shared points on straight runs dropped, and again without
-        // dropping any point when that fails.
-        static bool MergePiece(in MeshBatch batch, in MeshBatchEntry e, int onlySubMesh, ref PlanarMergeScratch s)
+        // dropping any point when that fails. leadingVertices: see FindRegions.
+        static bool MergePiece(in MeshBatch batch, in MeshBatchEntry e, int onlySubMesh, int leadingVertices,
+            ref PlanarMergeScratch s)
         {
-            int validCount = PlanarRegionFinder.FindRegions(batch, e, onlySubMesh, true, ref s);
+            int validCount = PlanarRegionFinder.FindRegions(batch, e, onlySubMesh, true, leadingVertices, ref s);
             if (validCount < 0 || (validCount == 0 && s.Deferred.Length < 2))
                 return false;
             float3* p = batch.Positions.GetUnsafePtr() + e.VertexStart;

@@ -85,6 +85,11 @@ namespace RealtimeDestruction.Core
             {
                 SubMeshRange range = m_Input.SubMeshes[s];
                 int first = range.IndexStart / 3, end = first + range.IndexCount / 3;
+                if (s == interior)
+                {
+                    m_Scratch.LeadingVertexCounts[0] = m_PositiveWriter.VertexCount;
+                    m_Scratch.LeadingVertexCounts[1] = m_NegativeWriter.VertexCount;
+                }
                 for (int t = first; t < end; t++)
                 {
                     byte cls = m_Class[t];

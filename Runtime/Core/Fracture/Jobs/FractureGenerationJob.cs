@@ -201,9 +201,13 @@ namespace RealtimeDestruction.Core
             }
             // Planar regions this cut crossed get their polygons back (PlanarRegionMerger), so later cuts do not
             // split their spokes again.
-            PlanarRegionMerger.Simplify(ref Output, first, m_MergeSubMesh, ref Work.Merge);
+            // A side kept as the cut wrote it (the negative one in the tail, a positive one of one part) tells the merge
+            // how many of its vertices its surface uses (CutScratch.LeadingVertexCounts).
+            PlanarRegionMerger.Simplify(ref Output, first, m_MergeSubMesh, negativeInTail ? Work.Cut.LeadingVertexCounts[1] : -1,
+                ref Work.Merge);
             if (positiveWhole)
-                PlanarRegionMerger.AppendSimplified(ref Output, Work.Positive, m_MergeSubMesh, ref Work.Merge);
+                PlanarRegionMerger.AppendSimplified(ref Output, Work.Positive, m_MergeSubMesh, Work.Cut.LeadingVertexCounts[0],
+                    ref Work.Merge);
             for (int index = first; index < Output.Count; index++)
             {
                 OutputPieces.Add(new FracturePiece
