@@ -61,6 +61,13 @@ namespace RealtimeDestruction.Core
         public NativeList<byte> Skips;
         // Per local id of a strip's boundary point: the local id its boundary edge runs to (-1: none yet).
         public NativeList<int> StripTo;
+        // The region being checked, by local id (s.Local, its order in RegionVertices): where its half-edges start,
+        // the half-edges (a neighbour's local id, + 1 for an edge out to it, negated for one in from it), and the
+        // last vertex that found each vertex its neighbour by an edge in or out (PlanarRegionAnalyser).
+        public NativeList<int> HalfEdgeStart;
+        public NativeList<int> HalfEdges;
+        public NativeList<int> MarkIn;
+        public NativeList<int> MarkOut;
 
         public PlanarMergeScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -99,6 +106,10 @@ namespace RealtimeDestruction.Core
             CheckEdges = new NativeList<int2>(64, allocator);
             Skips = new NativeList<byte>(64, allocator);
             StripTo = new NativeList<int>(64, allocator);
+            HalfEdgeStart = new NativeList<int>(64, allocator);
+            HalfEdges = new NativeList<int>(64, allocator);
+            MarkIn = new NativeList<int>(64, allocator);
+            MarkOut = new NativeList<int>(64, allocator);
         }
 
         public bool IsCreated => Parent.IsCreated;
@@ -137,6 +148,10 @@ namespace RealtimeDestruction.Core
             CheckEdges.Dispose();
             Skips.Dispose();
             StripTo.Dispose();
+            HalfEdgeStart.Dispose();
+            HalfEdges.Dispose();
+            MarkIn.Dispose();
+            MarkOut.Dispose();
         }
     }
 }

@@ -29,12 +29,13 @@ namespace RealtimeDestruction.Core
             if (!RoughPlane(p, tri, order, g0, g1, out float3 roughNormal, out float3 roughOrigin, out float roughTolerance))
                 return region;
 
-            // One pass over the triangles: their edge keys, their distinct vertices (each once, s.RegionVertices,
-            // each within the quick test's distance of its plane) and Newell's normal of the plane. The point tests
-            // run over the distinct vertices: every one is a maximum or an all-points predicate, the same whatever
-            // the order or repetition of the points, so a region fails them wherever its first failing point comes.
-            s.EdgeKeys.Clear();
+            // One pass over the triangles: their distinct vertices (each once, s.RegionVertices, numbered in that
+            // order in s.Local, each within the quick test's distance of its plane), how many half-edges each has
+            // (s.HalfEdgeStart) and Newell's normal of the plane. The point tests run over the distinct vertices:
+            // every one is a maximum or an all-points predicate, the same whatever the order or repetition of the
+            // points, so a region fails them wherever its first failing point comes.
             s.RegionVertices.Clear();
+            int* local = s.Local.GetUnsafePtr();
             double nx = 0, ny = 0, nz = 0;
             for (int i = g0; i < g1; i++)
             {
@@ -42,9 +43,6 @@ namespace RealtimeDestruction.Core
                 int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
                 if (a == b || b == c || c == a)
                     return region;
-                s.EdgeKeys.Add(PolygonMath.EdgeKey(a, b));
-                s.EdgeKeys.Add(PolygonMath.EdgeKey(b, c));
-                s.EdgeKeys.Add(PolygonMath.EdgeKey(c, a));
                 for (int j = 0; j < 3; j++)
                 {
                     int v = tri[3 * t + j];
@@ -55,6 +53,7 @@ namespace RealtimeDestruction.Core
                         if (math.abs(math.dot(p[v] - roughOrigin, roughNormal)) > roughTolerance)
                             return region;
                         stamp[v] = seen;
+                        local[v] = s.RegionVertices.Length;
                         s.RegionVertices.Add(v);
                     }
                 }
@@ -75,10 +74,11 @@ namespace RealtimeDestruction.Core
             nz /= length;
             if (!WithinSlab(p, vertices, distinct, nx, ny, nz))
                 return region;
-            KeySorter.Sort(s.EdgeKeys, s.Cap.SortTemp, s.Cap.SortCounts);
+            if (!BoundaryKeys(tri, order, g0, g1, distinct, ref s))
+                return Reject(region, ref s);
 
-            // Interior edges come in opposite pairs; the edges used once are the boundary, in the region's
-            // winding, and every boundary point has exactly one of them out.
+            // The boundary edges (those used once, in the region's winding: interior edges come in opposite pairs),
+            // sorted by their keys; every boundary point has exactly one of them out.
             int keyCount = s.EdgeKeys.Length;
             ulong* keys = s.EdgeKeys.GetUnsafePtr();
             int edgeCount = 0;
@@ -87,18 +87,15 @@ namespace RealtimeDestruction.Core
                 int j = i + 1;
                 while (j < keyCount && keys[j] >> 1 == keys[i] >> 1)
                     j++;
-                if (j - i == 1)
-                {
-                    PolygonMath.EdgeOfKey(keys[i], out int from, out int to);
-                    if (stamp[from] == boundaryMark)
-                        return Reject(region, ref s);
-                    stamp[from] = boundaryMark;
-                    next[from] = to;
-                    s.Boundary.Add(from);
-                    edgeCount++;
-                }
-                else if (j - i != 2 || (keys[i] & 1ul) == (keys[i + 1] & 1ul))
+                if (j - i != 1)
                     return Reject(region, ref s);
+                PolygonMath.EdgeOfKey(keys[i], out int from, out int to);
+                if (stamp[from] == boundaryMark)
+                    return Reject(region, ref s);
+                stamp[from] = boundaryMark;
+                next[from] = to;
+                s.Boundary.Add(from);
+                edgeCount++;
                 i = j;
             }
             region.BoundaryCount = edgeCount;
@@ -168,6 +165,79 @@ namespace RealtimeDestruction.Core
             for (int i = 0; i < edgeCount; i++)
                 regionOfPtr[s.Boundary[region.BoundaryStart + i]] = index;
             return region;
+        }
+
+        // The keys of the region's boundary edges into s.EdgeKeys, sorted: its directed edges whose reverse no triangle
+        // of it has. False when a directed edge is used twice (an edge used other than once, or once each way), as a
+        // sort of all its edge keys would find. Each vertex's half-edges (s.HalfEdges, by local id: an edge out to w as
+        // w + 1, one in from u as -(u + 1)) are read once, its neighbours marked in s.MarkIn and s.MarkOut, so the
+        // pass is linear in the triangles whatever the vertices' degrees.
+        static bool BoundaryKeys(int* tri, int* order, int g0, int g1, int distinct, ref PlanarMergeScratch s)
+        {
+            int* local = s.Local.GetUnsafePtr();
+            int* vertices = s.RegionVertices.GetUnsafePtr();
+            s.HalfEdgeStart.ResizeUninitialized(distinct + 1);
+            s.HalfEdges.ResizeUninitialized(6 * (g1 - g0));
+            s.MarkIn.ResizeUninitialized(distinct);
+            s.MarkOut.ResizeUninitialized(distinct);
+            int* start = s.HalfEdgeStart.GetUnsafePtr();
+            int* half = s.HalfEdges.GetUnsafePtr();
+            int* markIn = s.MarkIn.GetUnsafePtr();
+            int* markOut = s.MarkOut.GetUnsafePtr();
+            UnsafeUtility.MemClear(start, (long)(distinct + 1) * sizeof(int));
+            UnsafeUtility.MemSet(markIn, 0xFF, (long)distinct * sizeof(int));
+            UnsafeUtility.MemSet(markOut, 0xFF, (long)distinct * sizeof(int));
+            // Every corner has one edge out and one in: two half-edges.
+            for (int i = g0; i < g1; i++)
+            {
+                int t = order[i];
+                start[local[tri[3 * t]] + 1] += 2;
+                start[local[tri[3 * t + 1]] + 1] += 2;
+                start[local[tri[3 * t + 2]] + 1] += 2;
+            }
+            for (int l = 0; l < distinct; l++)
+                start[l + 1] += start[l];
+            // Filled with start[l] as the cursor, which ends at l's end (l + 1's start before).
+            for (int i = g0; i < g1; i++)
+            {
+                int t = order[i];
+                int la = local[tri[3 * t]], lb = local[tri[3 * t + 1]], lc = local[tri[3 * t + 2]];
+                half[start[la]++] = lb + 1;
+                half[start[lb]++] = -(la + 1);
+                half[start[lb]++] = lc + 1;
+                half[start[lc]++] = -(lb + 1);
+                half[start[lc]++] = la + 1;
+                half[start[la]++] = -(lc + 1);
+            }
+            s.EdgeKeys.Clear();
+            for (int l = 0; l < distinct; l++)
+            {
+                int begin = l == 0 ? 0 : start[l - 1], end = start[l];
+                for (int k = begin; k < end; k++)
+                {
+                    int h = half[k];
+                    if (h >= 0)
+                        continue;
+                    int u = -h - 1;
+                    if (markIn[u] == l)
+                        return false;
+                    markIn[u] = l;
+                }
+                for (int k = begin; k < end; k++)
+                {
+                    int h = half[k];
+                    if (h < 0)
+                        continue;
+                    int w = h - 1;
+                    if (markOut[w] == l)
+                        return false;
+                    markOut[w] = l;
+                    if (markIn[w] != l)
+                        s.EdgeKeys.Add(PolygonMath.EdgeKey(vertices[l], vertices[w]));
+                }
+            }
+            KeySorter.Sort(s.EdgeKeys, s.Cap.SortTemp, s.Cap.SortCounts);
+            return true;
         }
 
         static PlanarRegion Reject(PlanarRegion region, ref PlanarMergeScratch s)
