@@ -1,5 +1,6 @@
 // Mirrors: UnityCsReference 2022.3 Runtime/Export/Collections/NativeCollectionAccessPolicies.cs
-// (only the attributes the package uses; the job-safety semantics they drive in Unity are not enforced here).
+// (only the attributes the package uses). [ReadOnly], [WriteOnly] and [NativeDisableContainerSafetyRestriction] act
+// on a job's copy as in Unity (UnityStandIns.JobAccessRestriction); the others are markers only.
 using System;
 
 namespace Unity.Collections

@@ -6,8 +6,11 @@
 // (enough to give a ConvertExistingDataToNativeArray view its own handle). The other real members the container
 // stand-ins need (secondary version, static safety ids, ...) are internal: Unity.Collections reaches them through
 // InternalsVisibleTo, and the package itself does not call them.
-// Deviations: only the "deallocated / invalidated" part of the safety system is modelled; the job debugger's
-// reader/writer tracking (scheduling a job that writes a container while another job reads it) is not. A
+// Modelled: the "deallocated / invalidated" part of the safety system, and a job copy's access as the scheduler
+// restricts it (UnityStandIns.JobAccessRestriction: [ReadOnly] and [WriteOnly] job fields). Deviations: a set Read
+// or Write bit in a handle's version denies that access (Unity's bit encoding is native and not documented); the job
+// debugger's reader/writer tracking (scheduling a job that writes a container while another job reads it) is not
+// modelled. A
 // Dispose(JobHandle) release is deferred for job threads (see BeginDeferredRelease) so that the jobs it waits for
 // keep working, as they do in Unity.
 using System;
@@ -21,7 +24,8 @@ namespace Unity.Collections.LowLevel.Unsafe
     /// <summary>Validates access to a native container's buffer (use after dispose, invalidated views).</summary>
     public struct AtomicSafetyHandle
     {
-        // Same bit layout as Unity: low bits are permission flags, versions advance by VersionIncrement.
+        // Unity's constants: low bits are permission flags, versions advance by VersionIncrement. Here a handle copy
+        // with Read or Write set has that access denied (JobAccessRestriction sets them on a job's copy).
         internal const int Read = 1 << 0;
         internal const int Write = 1 << 1;
         internal const int Dispose = 1 << 2;
@@ -74,7 +78,8 @@ namespace Unity.Collections.LowLevel.Unsafe
             unsafe
             {
                 var node = (int*)handle.versionNode;
-                handle.version = (Volatile.Read(ref node[1]) & VersionMask) | SecondaryFlag;
+                // A view keeps the access its owner's copy has (a [ReadOnly] list's AsArray() is read-only too).
+                handle.version = (Volatile.Read(ref node[1]) & VersionMask) | SecondaryFlag | (handle.version & (Read | Write));
             }
         }
 
@@ -89,20 +94,30 @@ namespace Unity.Collections.LowLevel.Unsafe
             }
         }
 
-        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        /// <summary>
+        /// Throws <see cref="ObjectDisposedException"/> when the container was deallocated, and
+        /// <see cref="InvalidOperationException"/> when this copy may not read it (a job's [WriteOnly] field).
+        /// </summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         public static void CheckReadAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            if ((handle.version & Read) != 0)
+                throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [WriteOnly] in the job, but you are reading from it.");
         }
 
-        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        /// <summary>
+        /// Throws <see cref="ObjectDisposedException"/> when the container was deallocated, and
+        /// <see cref="InvalidOperationException"/> when this copy may not write it (a job's [ReadOnly] field).
+        /// </summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         public static void CheckWriteAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            if ((handle.version & Write) != 0)
+                throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [ReadOnly] in the job, but you are writing to it.");
         }
 
         /// <summary>Throws <see cref="ObjectDisposedException"/> when the handle was released.</summary>
