@@ -30,6 +30,8 @@ namespace RealtimeDestruction.Core
         public NativeList<byte> VertexMark;
         // The piece's vertices before SearchFirst that have the position of a searched vertex (a position id).
         public NativeList<int> SharedBefore;
+        // A bit filter of the searched vertices' x coordinates (PlanarSharedRuns.ComputePositionIds).
+        public NativeList<ulong> PositionFilter;
         public PositionMap PositionIds;
         public int SearchFirst;
         public NativeList<PlanarRegion> Regions;
@@ -89,6 +91,7 @@ namespace RealtimeDestruction.Core
             PositionMark = new NativeList<byte>(64, allocator);
             VertexMark = new NativeList<byte>(64, allocator);
             SharedBefore = new NativeList<int>(64, allocator);
+            PositionFilter = new NativeList<ulong>(16, allocator);
             PositionIds = new PositionMap(64, allocator);
             Regions = new NativeList<PlanarRegion>(16, allocator);
             Deferred = new NativeList<int>(16, allocator);
@@ -131,6 +134,7 @@ namespace RealtimeDestruction.Core
             PositionMark.Dispose();
             VertexMark.Dispose();
             SharedBefore.Dispose();
+            PositionFilter.Dispose();
             PositionIds.Dispose();
             Regions.Dispose();
             Deferred.Dispose();

@@ -69,11 +69,27 @@ namespace RealtimeDestruction.Core
         // vertices of the piece have it and the first two. A vertex before s.SearchFirst (not searched) gets the id
         // of its position when a searched vertex has it and -1 otherwise: only the searched vertices' positions are
         // ever looked at (their holders and the new edges' ends), so hashing the others would be wasted. Those that get
-        // an id are listed in s.SharedBefore.
+        // an id are listed in s.SharedBefore. A vertex before s.SearchFirst is looked up only when some searched vertex
+        // has its x coordinate by a bit filter of theirs (s.PositionFilter): one whose x no searched vertex has cannot
+        // share a position with one (positions are equal when their coordinates compare equal), and gets -1 as the
+        // lookup would give.
         public static void ComputePositionIds(float3* p, int vertexCount, ref PlanarMergeScratch s)
         {
             int first = s.SearchFirst;
             s.PositionIds.Reset(vertexCount - first);
+            int bits = math.ceilpow2(math.max(1024, 16 * (vertexCount - first)));
+            uint bitMask = (uint)bits - 1;
+            s.PositionFilter.ResizeUninitialized(bits >> 6);
+            ulong* filter = s.PositionFilter.GetUnsafePtr();
+            if (first > 0)
+            {
+                UnsafeUtility.MemClear(filter, (long)(bits >> 6) * sizeof(ulong));
+                for (int v = first; v < vertexCount; v++)
+                {
+                    uint h = FilterHash(p[v].x) & bitMask;
+                    filter[h >> 6] |= 1ul << (int)(h & 63);
+                }
+            }
             s.PositionId.ResizeUninitialized(vertexCount);
             int* id = s.PositionId.GetUnsafePtr();
             s.PositionCount.Clear();
@@ -92,6 +108,12 @@ namespace RealtimeDestruction.Core
             }
             for (int v = 0; v < first; v++)
             {
+                uint h = FilterHash(p[v].x) & bitMask;
+                if ((filter[h >> 6] & (1ul << (int)(h & 63))) == 0)
+                {
+                    id[v] = -1;
+                    continue;
+                }
                 int k = s.PositionIds.Find(p[v]);
                 id[v] = k;
                 if (k >= 0)
@@ -100,6 +122,13 @@ namespace RealtimeDestruction.Core
                     s.SharedBefore.Add(v);
                 }
             }
+        }
+
+        // A hash of a coordinate under which values that compare equal hash alike (+0 turns -0 into +0).
+        static uint FilterHash(float x)
+        {
+            uint h = math.asuint(x + 0f) * 0x9E3779B1u;
+            return h ^ (h >> 16);
         }
 
         static void Hold(int k, int v, ref PlanarMergeScratch s)
