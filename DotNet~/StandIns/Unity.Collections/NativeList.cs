@@ -276,6 +276,7 @@ namespace Unity.Collections
                 return inputDeps;
 
             // Released now for the main thread; jobs scheduled before keep access until the dispose job ran.
+            AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps);
             AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
             var jobHandle = new NativeListDisposeJob { ListData = m_ListData, Safety = m_Safety }.Schedule(inputDeps);
             m_ListData = null;

@@ -27,7 +27,7 @@ namespace Unity.Jobs
                 : base(innerloopBatchCount, false)
             {
                 m_Data = data;
-                JobAccessRestriction.Apply(ref m_Data);
+                Restrict(ref m_Data);
                 m_List = list.m_ListData;
                 m_Safety = list.m_Safety;
             }

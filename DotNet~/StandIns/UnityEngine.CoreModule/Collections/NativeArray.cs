@@ -204,7 +204,10 @@ namespace Unity.Collections
                 // jobs scheduled before keep access), the memory is freed by a job that runs after inputDeps.
                 bool hasSafety = !AtomicSafetyHandle.IsDefaultValue(m_Safety);
                 if (hasSafety)
+                {
+                    AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps);
                     AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
+                }
                 var jobHandle = new NativeArrayDisposeJob { Buffer = m_Buffer, AllocatorLabel = m_AllocatorLabel, Safety = m_Safety, HasSafety = hasSafety }.Schedule(inputDeps);
 
                 m_Buffer = null;

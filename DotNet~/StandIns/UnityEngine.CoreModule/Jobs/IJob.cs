@@ -20,7 +20,7 @@ namespace Unity.Jobs
             internal Work(T data)
             {
                 m_Data = data;
-                JobAccessRestriction.Apply(ref m_Data);
+                Restrict(ref m_Data);
             }
 
             internal override void Run() => m_Data.Execute();
@@ -33,7 +33,7 @@ namespace Unity.Jobs
 
         public static void Run<T>(this T jobData) where T : struct, IJob
         {
-            JobAccessRestriction.Apply(ref jobData);
+            JobAccessRestriction.ApplyForRun(ref jobData);
             bool wasExecuting = JobsUtility.s_IsExecutingJob;
             JobsUtility.s_IsExecutingJob = true;
             try

@@ -23,7 +23,7 @@ namespace Unity.Jobs
                 : base(innerloopBatchCount, singleRunner)
             {
                 m_Data = data;
-                JobAccessRestriction.Apply(ref m_Data);
+                Restrict(ref m_Data);
                 m_ArrayLength = arrayLength;
             }
 
@@ -50,7 +50,7 @@ namespace Unity.Jobs
 
         public static void Run<T>(this T jobData, int arrayLength) where T : struct, IJobFor
         {
-            JobAccessRestriction.Apply(ref jobData);
+            JobAccessRestriction.ApplyForRun(ref jobData);
             ForJobChecks.CheckArrayLength(arrayLength);
             bool wasExecuting = JobsUtility.s_IsExecutingJob;
             JobsUtility.s_IsExecutingJob = true;

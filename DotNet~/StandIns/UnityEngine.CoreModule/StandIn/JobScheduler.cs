@@ -15,6 +15,22 @@ namespace UnityStandIns
     /// <summary>What one scheduled job does once its dependencies completed.</summary>
     internal abstract class JobWork
     {
+        /// <summary>The job struct's type (null for a combined handle), for the safety system's messages.</summary>
+        internal Type JobType;
+
+        /// <summary>The safety handles of the job's copy and the access it keeps (JobAccessRestriction).</summary>
+        internal List<HandleAccess> Accesses;
+
+        /// <summary>Restricts the job's copy as Unity's scheduler does and lists its handles.</summary>
+        protected void Restrict<T>(ref T data) where T : struct
+        {
+            JobType = typeof(T);
+#if ENABLE_UNITY_COLLECTIONS_CHECKS
+            Accesses = new List<HandleAccess>();
+#endif
+            JobAccessRestriction.Apply(ref data, Accesses);
+        }
+
         /// <summary>Called once when the job becomes ready; returns how many runners to start (0: nothing to do).</summary>
         internal abstract int Begin(int workerCount);
 
@@ -97,11 +113,23 @@ namespace UnityStandIns
         volatile bool m_Completed;
         JobFault m_Fault;
 
+        // The safety system's view (main thread only, under JobScheduler's node lock): the unsynced jobs this one
+        // depends on directly, and whether JobHandle.Complete has synced it (see JobSafetyTracker).
+        internal List<JobNode> Dependencies;
+        internal bool Synced;
+
         internal JobNode(ulong id, JobWork work)
         {
             Id = id;
             m_Work = work;
         }
+
+        internal string Name => m_Work?.JobType?.ToString() ?? "JobHandle.CombineDependencies";
+
+        internal List<HandleAccess> Accesses => m_Work?.Accesses;
+
+        // True while the job is recorded as a container's reader or writer.
+        internal bool IsTracked => !Synced && Accesses != null && Accesses.Count > 0;
 
         internal bool IsCompleted => m_Completed;
         internal JobFault Fault => Volatile.Read(ref m_Fault);
@@ -135,6 +163,10 @@ namespace UnityStandIns
             int runners = 0;
             if (m_Work != null)
             {
+                // The scheduler's own look at the job (a deferred list's length) is job-side access, whichever thread
+                // released the last dependency.
+                bool wasExecuting = JobsUtility.s_IsExecutingJob;
+                JobsUtility.s_IsExecutingJob = true;
                 try
                 {
                     runners = m_Work.Begin(JobScheduler.ActiveWorkerCount);
@@ -143,6 +175,10 @@ namespace UnityStandIns
                 {
                     SetFault(new JobFault(e));
                     runners = 0;
+                }
+                finally
+                {
+                    JobsUtility.s_IsExecutingJob = wasExecuting;
                 }
             }
             if (runners == 0)
@@ -203,6 +239,9 @@ namespace UnityStandIns
         static readonly Queue<JobNode> s_Queue = new Queue<JobNode>();
         static readonly List<Thread> s_Workers = new List<Thread>();
         static readonly Dictionary<ulong, JobNode> s_Nodes = new Dictionary<ulong, JobNode>();
+        // Jobs the safety system still needs (tracked, or depending on a tracked one), by id; under s_Nodes' lock.
+        static readonly Dictionary<ulong, JobNode> s_Unsynced = new Dictionary<ulong, JobNode>();
+        static int s_SweepAt = 1024;
         static ulong s_NextId;
         static int s_ActiveWorkers = JobsUtility.DefaultWorkerCount;
         static int s_Incomplete;
@@ -223,7 +262,22 @@ namespace UnityStandIns
 
         internal static JobHandle Schedule(JobWork work, JobHandle dependsOn)
         {
-            var node = CreateNode(work);
+            JobNode node;
+            lock (s_Nodes)
+            {
+                var dependency = FindUnsynced(dependsOn);
+                // Unity schedules jobs from the main thread only; a job the stand-in lets a job schedule works on its
+                // scheduler's containers and is not tracked.
+                if (JobsUtility.IsExecutingJob)
+                    work.Accesses = null;
+                if (work.Accesses != null && work.Accesses.Count > 0)
+                    JobSafetyTracker.CheckSchedule(work.JobType, work.Accesses, dependency);
+                node = CreateNode(work);
+                if (dependency != null)
+                    node.Dependencies = new List<JobNode> { dependency };
+                if (work.Accesses != null && work.Accesses.Count > 0)
+                    JobSafetyTracker.Register(node, work.Accesses);
+            }
             AddDependency(node, dependsOn);
             node.ReleaseDependency();
             return new JobHandle { jobGroup = node.Id };
@@ -231,21 +285,112 @@ namespace UnityStandIns
 
         internal static JobHandle Combine(JobHandle[] dependencies, int count)
         {
-            var node = CreateNode(null);
+            JobNode node;
+            lock (s_Nodes)
+            {
+                node = CreateNode(null);
+                for (int i = 0; i < count; i++)
+                {
+                    var dependency = FindUnsynced(dependencies[i]);
+                    if (dependency == null)
+                        continue;
+                    node.Dependencies ??= new List<JobNode>();
+                    node.Dependencies.Add(dependency);
+                }
+            }
             for (int i = 0; i < count; i++)
                 AddDependency(node, dependencies[i]);
             node.ReleaseDependency();
             return new JobHandle { jobGroup = node.Id };
         }
 
+        /// <summary>Run: throws when the job would race an unsynced scheduled job (it depends on none).</summary>
+        internal static void CheckRun(Type jobType, List<HandleAccess> accesses)
+        {
+            if (accesses.Count == 0)
+                return;
+            lock (s_Nodes)
+                JobSafetyTracker.CheckSchedule(jobType, accesses, null);
+        }
+
+        /// <summary>Dispose(JobHandle): throws unless every unsynced user of the container is a dependency of dependsOn.</summary>
+        internal static void CheckDisposeAfter(in Unity.Collections.LowLevel.Unsafe.AtomicSafetyHandle handle, JobHandle dependsOn)
+        {
+            lock (s_Nodes)
+                JobSafetyTracker.CheckDisposeAfter(handle, FindUnsynced(dependsOn));
+        }
+
+        /// <summary>The job behind a handle while the safety system still needs it (null otherwise).</summary>
+        internal static JobNode FindUnsynced(JobHandle handle)
+        {
+            if (handle.jobGroup == 0)
+                return null;
+            lock (s_Nodes)
+                return s_Unsynced.TryGetValue(handle.jobGroup, out var node) ? node : null;
+        }
+
+        // Under s_Nodes' lock.
         static JobNode CreateNode(JobWork work)
+        {
+            var node = new JobNode(++s_NextId, work);
+            s_Nodes.Add(node.Id, node);
+            if (s_Unsynced.Count >= s_SweepAt)
+                Sweep();
+            s_Unsynced.Add(node.Id, node);
+            Interlocked.Increment(ref s_Incomplete);
+            return node;
+        }
+
+        // Drops the jobs the safety system no longer needs: neither tracked nor depending on a tracked job (a job's
+        // dependencies are fixed when it is scheduled and only ever get synced, so such a job never matters again).
+        // Ids grow with scheduling, so dependencies come before their dependents. Under s_Nodes' lock.
+        static void Sweep()
+        {
+            var ids = new List<ulong>(s_Unsynced.Keys);
+            ids.Sort();
+            var needed = new HashSet<JobNode>();
+            foreach (var id in ids)
+            {
+                var node = s_Unsynced[id];
+                if (node.Dependencies != null)
+                {
+                    node.Dependencies.RemoveAll(d => !needed.Contains(d));
+                    if (node.Dependencies.Count == 0)
+                        node.Dependencies = null;
+                }
+                if (node.IsTracked || node.Dependencies != null)
+                    needed.Add(node);
+                else
+                    s_Unsynced.Remove(id);
+            }
+            s_SweepAt = Math.Max(1024, 2 * s_Unsynced.Count);
+        }
+
+        // JobHandle.Complete gives the main thread back every container the job and its dependencies used.
+        static void Sync(JobHandle handle)
         {
             lock (s_Nodes)
             {
-                var node = new JobNode(++s_NextId, work);
-                s_Nodes.Add(node.Id, node);
-                Interlocked.Increment(ref s_Incomplete);
-                return node;
+                if (!s_Unsynced.TryGetValue(handle.jobGroup, out var first))
+                    return;
+                var stack = new Stack<JobNode>();
+                stack.Push(first);
+                while (stack.Count > 0)
+                {
+                    var node = stack.Pop();
+                    if (node.Synced)
+                        continue;
+                    node.Synced = true;
+                    s_Unsynced.Remove(node.Id);
+                    if (node.Accesses != null && node.Accesses.Count > 0)
+                        JobSafetyTracker.Sync(node, node.Accesses);
+                    if (node.Dependencies != null)
+                    {
+                        foreach (var dependency in node.Dependencies)
+                            stack.Push(dependency);
+                        node.Dependencies = null;
+                    }
+                }
             }
         }
 
@@ -286,9 +431,11 @@ namespace UnityStandIns
         internal static void Complete(JobHandle handle)
         {
             var node = Find(handle);
+            if (node != null)
+                WaitFor(node);
+            Sync(handle);
             if (node == null)
                 return;
-            WaitFor(node);
             var fault = node.Fault;
             if (fault != null)
             {

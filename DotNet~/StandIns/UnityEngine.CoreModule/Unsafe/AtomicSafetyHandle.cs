@@ -6,11 +6,11 @@
 // (enough to give a ConvertExistingDataToNativeArray view its own handle). The other real members the container
 // stand-ins need (secondary version, static safety ids, ...) are internal: Unity.Collections reaches them through
 // InternalsVisibleTo, and the package itself does not call them.
-// Modelled: the "deallocated / invalidated" part of the safety system, and a job copy's access as the scheduler
-// restricts it (UnityStandIns.JobAccessRestriction: [ReadOnly] and [WriteOnly] job fields). Deviations: a set Read
-// or Write bit in a handle's version denies that access (Unity's bit encoding is native and not documented); the job
-// debugger's reader/writer tracking (scheduling a job that writes a container while another job reads it) is not
-// modelled. A
+// Modelled: the "deallocated / invalidated" part of the safety system, a job copy's access as the scheduler
+// restricts it (UnityStandIns.JobAccessRestriction: [ReadOnly] and [WriteOnly] job fields), and the job debugger's
+// readers and writers (UnityStandIns.JobSafetyTracker: races between unsynced jobs, the main thread touching what an
+// unsynced job uses). Deviation: a set Read or Write bit in a handle's version denies that access (Unity's bit
+// encoding is native and not documented). A
 // Dispose(JobHandle) release is deferred for job threads (see BeginDeferredRelease) so that the jobs it waits for
 // keep working, as they do in Unity.
 using System;
@@ -36,6 +36,10 @@ namespace Unity.Collections.LowLevel.Unsafe
         // Stand-in flag, kept out of the version bits: this handle checks the node's secondary version.
         internal const int SecondaryFlag = TempVersion;
 
+        // The version node's slot that is 1 while some unsynced job uses the container (JobSafetyTracker), so that
+        // the main thread's checks look further only then.
+        internal const int TrackedSlot = 4;
+
         [NativeDisableUnsafePtrRestriction]
         internal IntPtr versionNode;
         internal int version;
@@ -56,6 +60,7 @@ namespace Unity.Collections.LowLevel.Unsafe
                 throw new InvalidOperationException("A secondary-version view of a safety handle can not be released; release the owner's handle.");
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            ReleaseChecks(handle);
             unsafe
             {
                 var node = (int*)handle.versionNode;
@@ -63,6 +68,14 @@ namespace Unity.Collections.LowLevel.Unsafe
                 Interlocked.Add(ref node[1], VersionIncrement);
             }
             SafetyNodePool.Return(handle.versionNode);
+        }
+
+        // A container deallocated on the main thread may not be in use by an unsynced job; its records go either way.
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        static void ReleaseChecks(in AtomicSafetyHandle handle)
+        {
+            CheckMainThreadAccess(handle, Dispose);
+            UnityStandIns.JobSafetyTracker.Forget(handle.versionNode);
         }
 
         /// <summary>True for <c>default(AtomicSafetyHandle)</c> (a container that was never created).</summary>
@@ -105,6 +118,7 @@ namespace Unity.Collections.LowLevel.Unsafe
                 ThrowDeallocated(handle);
             if ((handle.version & Read) != 0)
                 throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [WriteOnly] in the job, but you are reading from it.");
+            CheckMainThreadAccess(handle, Read);
         }
 
         /// <summary>
@@ -118,6 +132,31 @@ namespace Unity.Collections.LowLevel.Unsafe
                 ThrowDeallocated(handle);
             if ((handle.version & Write) != 0)
                 throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [ReadOnly] in the job, but you are writing to it.");
+            CheckMainThreadAccess(handle, Write);
+        }
+
+        // Outside jobs, a container some unsynced job uses may be read only if no job writes it, and written or
+        // deallocated only if no job uses it (JobSafetyTracker).
+        static unsafe void CheckMainThreadAccess(in AtomicSafetyHandle handle, int access)
+        {
+            if (Unity.Jobs.LowLevel.Unsafe.JobsUtility.IsExecutingJob)
+                return;
+            if (Volatile.Read(ref ((int*)handle.versionNode)[TrackedSlot]) != 0)
+                UnityStandIns.JobSafetyTracker.CheckMainThread(handle, access);
+        }
+
+        /// <summary>Dispose(JobHandle): every unsynced job using the container must be a dependency of inputDeps.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        internal static void CheckDisposeAfter(AtomicSafetyHandle handle, Unity.Jobs.JobHandle inputDeps)
+        {
+            if (IsValid(handle))
+                UnityStandIns.JobScheduler.CheckDisposeAfter(handle, inputDeps);
+        }
+
+        /// <summary>The container type named by a static safety id, for error messages.</summary>
+        internal static string TypeName(int staticSafetyId)
+        {
+            return ObjectName(new AtomicSafetyHandle { staticSafetyId = staticSafetyId });
         }
 
         /// <summary>Throws <see cref="ObjectDisposedException"/> when the handle was released.</summary>
@@ -134,6 +173,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            CheckMainThreadAccess(handle, Dispose);
         }
 
         /// <summary>Throws when the secondary data pointer (NativeList.AsArray) may not be taken.</summary>
@@ -197,6 +237,7 @@ namespace Unity.Collections.LowLevel.Unsafe
             CheckNotDefault(handle);
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            ForgetJobs(handle.versionNode);
             var node = (int*)handle.versionNode;
             Volatile.Write(ref node[2], (Volatile.Read(ref node[0]) & VersionMask) | 1);
             Volatile.Write(ref node[3], (Volatile.Read(ref node[1]) & VersionMask) | 1);
@@ -207,10 +248,17 @@ namespace Unity.Collections.LowLevel.Unsafe
         /// <summary>Ends the grace period of <see cref="BeginDeferredRelease"/> and recycles the node.</summary>
         internal static unsafe void EndDeferredRelease(AtomicSafetyHandle handle)
         {
+            ForgetJobs(handle.versionNode);
             var node = (int*)handle.versionNode;
             Volatile.Write(ref node[2], 0);
             Volatile.Write(ref node[3], 0);
             SafetyNodePool.Return(handle.versionNode);
+        }
+
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        static void ForgetJobs(IntPtr versionNode)
+        {
+            UnityStandIns.JobSafetyTracker.Forget(versionNode);
         }
 
         static string ObjectName(in AtomicSafetyHandle handle)
@@ -243,7 +291,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         }
 
         /// <summary>
-        /// Version nodes (four ints: primary and secondary version, and their job grace versions) in unmanaged memory. Nodes are recycled but never
+        /// Version nodes (five ints: primary and secondary version, their job grace versions, the tracked flag) in unmanaged memory. Nodes are recycled but never
         /// freed, and their versions only ever grow, so a stale handle stays invalid after its node is reused.
         /// </summary>
         static class SafetyNodePool
@@ -257,14 +305,16 @@ namespace Unity.Collections.LowLevel.Unsafe
                     if (s_Free.Count > 0)
                         return s_Free.Pop();
                 }
-                // [0] primary version, [1] secondary version, [2]/[3] versions still granted to jobs (0: none).
-                var node = Marshal.AllocHGlobal(4 * sizeof(int));
+                // [0] primary version, [1] secondary version, [2]/[3] versions still granted to jobs (0: none),
+                // [4] (TrackedSlot) 1 while an unsynced job uses the container.
+                var node = Marshal.AllocHGlobal(5 * sizeof(int));
                 unsafe
                 {
                     ((int*)node)[0] = VersionIncrement;
                     ((int*)node)[1] = VersionIncrement;
                     ((int*)node)[2] = 0;
                     ((int*)node)[3] = 0;
+                    ((int*)node)[TrackedSlot] = 0;
                 }
                 return node;
             }
