@@ -177,12 +177,14 @@ namespace RealtimeDestruction.Core
                    (uint)indices[3 * t + 2] < (uint)vertexCount;
         }
 
+        // Summed in double, where eleven finite floats can not overflow: the sum is finite exactly when every term is
+        // (a NaN or an infinity stays one).
         static bool IsFinite(in MassProperties m)
         {
-            float s = m.Volume + m.Mass + m.CenterOfMass.x + m.CenterOfMass.y + m.CenterOfMass.z +
-                      m.Inertia.c0.x + m.Inertia.c0.y + m.Inertia.c0.z + m.Inertia.c1.y + m.Inertia.c1.z +
-                      m.Inertia.c2.z;
-            return math.abs(s) < float.PositiveInfinity; // false for NaN and infinities
+            double s = (double)m.Volume + m.Mass + m.CenterOfMass.x + m.CenterOfMass.y + m.CenterOfMass.z +
+                       m.Inertia.c0.x + m.Inertia.c0.y + m.Inertia.c0.z + m.Inertia.c1.y + m.Inertia.c1.z +
+                       m.Inertia.c2.z;
+            return math.abs(s) < double.PositiveInfinity;
         }
 
         // Eberly's subexpressions for one coordinate w of the triangle's corners.
