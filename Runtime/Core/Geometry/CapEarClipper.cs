@@ -162,10 +162,10 @@ namespace RealtimeDestruction.Core
         }
 
         // Clips ears sweeping the ring: each clip continues at the ear's successor; a sweep that finds no strict
-        // ear is followed by one that takes a relaxed ear, and one with neither clips the most convex corner, however
-        // flat, so the ring still closes topologically: the last resort on a ring the tests reject (rounding, a
-        // sliver of nearly collinear points, touching loops). Each clip takes at most three sweeps. A node's test
-        // result is kept (CapScratch.EarLevels) until a neighbour is clipped, the reflex corner that made it fail
+        // ear takes the first relaxed ear it passed (the one a second sweep would stop at, as nothing changed), and one
+        // with neither clips the most convex corner, however flat, so the ring still closes topologically: the last
+        // resort on a ring the tests reject (rounding, a sliver of nearly collinear points, touching loops). Each clip
+        // takes at most one sweep (and, forced, the search for the most convex corner). A node's test result is kept (CapScratch.EarLevels) until a neighbour is clipped, the reflex corner that made it fail
         // (inside its ear) or relaxed (on its edge) is clipped or turns convex, or some corner turns reflex, so a
         // sweep over nodes whose result is known costs no test: the same clips as testing every node it visits.
         // Returns a node still in the ring.
@@ -182,6 +182,8 @@ namespace RealtimeDestruction.Core
             int ear = start;
             int stop = ear;
             int mode = 0;
+            // The first node of this sweep (from stop) whose ear only the relaxed test takes.
+            int relaxed = -1;
             long guard = 3L * nodeCount * nodeCount + 16;
             while (remaining > 3 && guard-- > 0)
             {
@@ -200,6 +202,8 @@ namespace RealtimeDestruction.Core
                     }
                     int level = known[ear];
                     clip = mode == 0 ? level == CapRing.Strict : level != CapRing.None;
+                    if (!clip && relaxed < 0 && level == CapRing.Relaxed)
+                        relaxed = ear;
                 }
                 else
                 {
@@ -224,11 +228,22 @@ namespace RealtimeDestruction.Core
                     ear = c;
                     stop = c;
                     mode = 0;
+                    relaxed = -1;
                     continue;
                 }
                 ear = ring.Next[ear];
                 if (ear == stop)
-                    mode++;
+                {
+                    // Nothing was clipped, so the next sweep would find the same results: a sweep for relaxed ears
+                    // would stop at this sweep's first relaxed one, and with none it would find none either.
+                    if (mode == 0 && relaxed >= 0)
+                    {
+                        ear = relaxed;
+                        mode = 1;
+                    }
+                    else
+                        mode = 2;
+                }
             }
             return ear;
         }
