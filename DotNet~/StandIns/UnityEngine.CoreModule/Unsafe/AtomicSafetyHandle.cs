@@ -6,8 +6,11 @@
 // (enough to give a ConvertExistingDataToNativeArray view its own handle). The other real members the container
 // stand-ins need (secondary version, static safety ids, ...) are internal: Unity.Collections reaches them through
 // InternalsVisibleTo, and the package itself does not call them.
-// Deviations: only the "deallocated / invalidated" part of the safety system is modelled; the job debugger's
-// reader/writer tracking (scheduling a job that writes a container while another job reads it) is not. A
+// Modelled: the "deallocated / invalidated" part of the safety system, a job copy's access as the scheduler
+// restricts it (UnityStandIns.JobAccessRestriction: [ReadOnly] and [WriteOnly] job fields), and the job debugger's
+// readers and writers (UnityStandIns.JobSafetyTracker: races between unsynced jobs, the main thread touching what an
+// unsynced job uses). Deviation: a set Read or Write bit in a handle's version denies that access (Unity's bit
+// encoding is native and not documented). A
 // Dispose(JobHandle) release is deferred for job threads (see BeginDeferredRelease) so that the jobs it waits for
 // keep working, as they do in Unity.
 using System;
@@ -21,7 +24,8 @@ namespace Unity.Collections.LowLevel.Unsafe
     /// <summary>Validates access to a native container's buffer (use after dispose, invalidated views).</summary>
     public struct AtomicSafetyHandle
     {
-        // Same bit layout as Unity: low bits are permission flags, versions advance by VersionIncrement.
+        // Unity's constants: low bits are permission flags, versions advance by VersionIncrement. Here a handle copy
+        // with Read or Write set has that access denied (JobAccessRestriction sets them on a job's copy).
         internal const int Read = 1 << 0;
         internal const int Write = 1 << 1;
         internal const int Dispose = 1 << 2;
@@ -31,6 +35,10 @@ namespace Unity.Collections.LowLevel.Unsafe
 
         // Stand-in flag, kept out of the version bits: this handle checks the node's secondary version.
         internal const int SecondaryFlag = TempVersion;
+
+        // The version node's slot that is 1 while some unsynced job uses the container (JobSafetyTracker), so that
+        // the main thread's checks look further only then.
+        internal const int TrackedSlot = 4;
 
         [NativeDisableUnsafePtrRestriction]
         internal IntPtr versionNode;
@@ -52,6 +60,7 @@ namespace Unity.Collections.LowLevel.Unsafe
                 throw new InvalidOperationException("A secondary-version view of a safety handle can not be released; release the owner's handle.");
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            ReleaseChecks(handle);
             unsafe
             {
                 var node = (int*)handle.versionNode;
@@ -59,6 +68,14 @@ namespace Unity.Collections.LowLevel.Unsafe
                 Interlocked.Add(ref node[1], VersionIncrement);
             }
             SafetyNodePool.Return(handle.versionNode);
+        }
+
+        // A container deallocated on the main thread may not be in use by an unsynced job; its records go either way.
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        static void ReleaseChecks(in AtomicSafetyHandle handle)
+        {
+            CheckMainThreadAccess(handle, Dispose);
+            UnityStandIns.JobSafetyTracker.Forget(handle.versionNode);
         }
 
         /// <summary>True for <c>default(AtomicSafetyHandle)</c> (a container that was never created).</summary>
@@ -74,7 +91,8 @@ namespace Unity.Collections.LowLevel.Unsafe
             unsafe
             {
                 var node = (int*)handle.versionNode;
-                handle.version = (Volatile.Read(ref node[1]) & VersionMask) | SecondaryFlag;
+                // A view keeps the access its owner's copy has (a [ReadOnly] list's AsArray() is read-only too).
+                handle.version = (Volatile.Read(ref node[1]) & VersionMask) | SecondaryFlag | (handle.version & (Read | Write));
             }
         }
 
@@ -89,20 +107,56 @@ namespace Unity.Collections.LowLevel.Unsafe
             }
         }
 
-        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        /// <summary>
+        /// Throws <see cref="ObjectDisposedException"/> when the container was deallocated, and
+        /// <see cref="InvalidOperationException"/> when this copy may not read it (a job's [WriteOnly] field).
+        /// </summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         public static void CheckReadAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            if ((handle.version & Read) != 0)
+                throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [WriteOnly] in the job, but you are reading from it.");
+            CheckMainThreadAccess(handle, Read);
         }
 
-        /// <summary>Throws <see cref="ObjectDisposedException"/> when the container was deallocated.</summary>
+        /// <summary>
+        /// Throws <see cref="ObjectDisposedException"/> when the container was deallocated, and
+        /// <see cref="InvalidOperationException"/> when this copy may not write it (a job's [ReadOnly] field).
+        /// </summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
         public static void CheckWriteAndThrow(AtomicSafetyHandle handle)
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            if ((handle.version & Write) != 0)
+                throw new InvalidOperationException($"The {ObjectName(handle)} has been declared as [ReadOnly] in the job, but you are writing to it.");
+            CheckMainThreadAccess(handle, Write);
+        }
+
+        // Outside jobs, a container some unsynced job uses may be read only if no job writes it, and written or
+        // deallocated only if no job uses it (JobSafetyTracker).
+        static unsafe void CheckMainThreadAccess(in AtomicSafetyHandle handle, int access)
+        {
+            if (Unity.Jobs.LowLevel.Unsafe.JobsUtility.IsExecutingJob)
+                return;
+            if (Volatile.Read(ref ((int*)handle.versionNode)[TrackedSlot]) != 0)
+                UnityStandIns.JobSafetyTracker.CheckMainThread(handle, access);
+        }
+
+        /// <summary>Dispose(JobHandle): every unsynced job using the container must be a dependency of inputDeps.</summary>
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        internal static void CheckDisposeAfter(AtomicSafetyHandle handle, Unity.Jobs.JobHandle inputDeps)
+        {
+            if (IsValid(handle))
+                UnityStandIns.JobScheduler.CheckDisposeAfter(handle, inputDeps);
+        }
+
+        /// <summary>The container type named by a static safety id, for error messages.</summary>
+        internal static string TypeName(int staticSafetyId)
+        {
+            return ObjectName(new AtomicSafetyHandle { staticSafetyId = staticSafetyId });
         }
 
         /// <summary>Throws <see cref="ObjectDisposedException"/> when the handle was released.</summary>
@@ -119,6 +173,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         {
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            CheckMainThreadAccess(handle, Dispose);
         }
 
         /// <summary>Throws when the secondary data pointer (NativeList.AsArray) may not be taken.</summary>
@@ -182,6 +237,7 @@ namespace Unity.Collections.LowLevel.Unsafe
             CheckNotDefault(handle);
             if (!IsValid(handle))
                 ThrowDeallocated(handle);
+            ForgetJobs(handle.versionNode);
             var node = (int*)handle.versionNode;
             Volatile.Write(ref node[2], (Volatile.Read(ref node[0]) & VersionMask) | 1);
             Volatile.Write(ref node[3], (Volatile.Read(ref node[1]) & VersionMask) | 1);
@@ -192,10 +248,17 @@ namespace Unity.Collections.LowLevel.Unsafe
         /// <summary>Ends the grace period of <see cref="BeginDeferredRelease"/> and recycles the node.</summary>
         internal static unsafe void EndDeferredRelease(AtomicSafetyHandle handle)
         {
+            ForgetJobs(handle.versionNode);
             var node = (int*)handle.versionNode;
             Volatile.Write(ref node[2], 0);
             Volatile.Write(ref node[3], 0);
             SafetyNodePool.Return(handle.versionNode);
+        }
+
+        [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
+        static void ForgetJobs(IntPtr versionNode)
+        {
+            UnityStandIns.JobSafetyTracker.Forget(versionNode);
         }
 
         static string ObjectName(in AtomicSafetyHandle handle)
@@ -228,7 +291,7 @@ namespace Unity.Collections.LowLevel.Unsafe
         }
 
         /// <summary>
-        /// Version nodes (four ints: primary and secondary version, and their job grace versions) in unmanaged memory. Nodes are recycled but never
+        /// Version nodes (five ints: primary and secondary version, their job grace versions, the tracked flag) in unmanaged memory. Nodes are recycled but never
         /// freed, and their versions only ever grow, so a stale handle stays invalid after its node is reused.
         /// </summary>
         static class SafetyNodePool
@@ -242,14 +305,16 @@ namespace Unity.Collections.LowLevel.Unsafe
                     if (s_Free.Count > 0)
                         return s_Free.Pop();
                 }
-                // [0] primary version, [1] secondary version, [2]/[3] versions still granted to jobs (0: none).
-                var node = Marshal.AllocHGlobal(4 * sizeof(int));
+                // [0] primary version, [1] secondary version, [2]/[3] versions still granted to jobs (0: none),
+                // [4] (TrackedSlot) 1 while an unsynced job uses the container.
+                var node = Marshal.AllocHGlobal(5 * sizeof(int));
                 unsafe
                 {
                     ((int*)node)[0] = VersionIncrement;
                     ((int*)node)[1] = VersionIncrement;
                     ((int*)node)[2] = 0;
                     ((int*)node)[3] = 0;
+                    ((int*)node)[TrackedSlot] = 0;
                 }
                 return node;
             }
