@@ -30,6 +30,8 @@ namespace RealtimeDestruction.Core
         public NativeList<byte> VertexMark;
         // The piece's vertices before SearchFirst that have the position of a searched vertex (a position id).
         public NativeList<int> SharedBefore;
+        // A bit filter of the searched vertices' x coordinates (PlanarSharedRuns.ComputePositionIds).
+        public NativeList<ulong> PositionFilter;
         public PositionMap PositionIds;
         public int SearchFirst;
         public NativeList<PlanarRegion> Regions;
@@ -61,6 +63,13 @@ namespace RealtimeDestruction.Core
         public NativeList<byte> Skips;
         // Per local id of a strip's boundary point: the local id its boundary edge runs to (-1: none yet).
         public NativeList<int> StripTo;
+        // The region being checked, by local id (s.Local, its order in RegionVertices): where its half-edges start,
+        // the half-edges (a neighbour's local id, + 1 for an edge out to it, negated for one in from it), and the
+        // last vertex that found each vertex its neighbour by an edge in or out (PlanarRegionAnalyser).
+        public NativeList<int> HalfEdgeStart;
+        public NativeList<int> HalfEdges;
+        public NativeList<int> MarkIn;
+        public NativeList<int> MarkOut;
 
         public PlanarMergeScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -82,6 +91,7 @@ namespace RealtimeDestruction.Core
             PositionMark = new NativeList<byte>(64, allocator);
             VertexMark = new NativeList<byte>(64, allocator);
             SharedBefore = new NativeList<int>(64, allocator);
+            PositionFilter = new NativeList<ulong>(16, allocator);
             PositionIds = new PositionMap(64, allocator);
             Regions = new NativeList<PlanarRegion>(16, allocator);
             Deferred = new NativeList<int>(16, allocator);
@@ -99,6 +109,10 @@ namespace RealtimeDestruction.Core
             CheckEdges = new NativeList<int2>(64, allocator);
             Skips = new NativeList<byte>(64, allocator);
             StripTo = new NativeList<int>(64, allocator);
+            HalfEdgeStart = new NativeList<int>(64, allocator);
+            HalfEdges = new NativeList<int>(64, allocator);
+            MarkIn = new NativeList<int>(64, allocator);
+            MarkOut = new NativeList<int>(64, allocator);
         }
 
         public bool IsCreated => Parent.IsCreated;
@@ -120,6 +134,7 @@ namespace RealtimeDestruction.Core
             PositionMark.Dispose();
             VertexMark.Dispose();
             SharedBefore.Dispose();
+            PositionFilter.Dispose();
             PositionIds.Dispose();
             Regions.Dispose();
             Deferred.Dispose();
@@ -137,6 +152,10 @@ namespace RealtimeDestruction.Core
             CheckEdges.Dispose();
             Skips.Dispose();
             StripTo.Dispose();
+            HalfEdgeStart.Dispose();
+            HalfEdges.Dispose();
+            MarkIn.Dispose();
+            MarkOut.Dispose();
         }
     }
 }

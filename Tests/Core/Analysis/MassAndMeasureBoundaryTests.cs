@@ -294,7 +294,6 @@ namespace RealtimeDestruction.Tests.Core.Analysis
         // three moments of 1.3e38 each. Nothing in the fallback's contract (open, non-manifold, misoriented or of
         // non-positive volume) applies, so the values are the mesh's own.
         [Test]
-        [Ignore("bug: MassPropertiesCalculator.IsFinite sums the terms in float, so finite terms whose sum overflows count as non-finite and a closed mesh falls back to its box")]
         public void FiniteTermsWhoseSumOverflowsAFloat_AreTheMeshsOwn()
         {
             const float side = 6e12f;
