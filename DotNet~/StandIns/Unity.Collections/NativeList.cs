@@ -276,7 +276,7 @@ namespace Unity.Collections
                 return inputDeps;
 
             // Released now for the main thread; jobs scheduled before keep access until the dispose job ran.
-            AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps);
+            AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps, typeof(NativeListDisposeJob), "Safety");
             AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
             var jobHandle = new NativeListDisposeJob { ListData = m_ListData, Safety = m_Safety }.Schedule(inputDeps);
             m_ListData = null;

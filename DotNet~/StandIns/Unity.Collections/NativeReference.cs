@@ -95,7 +95,7 @@ namespace Unity.Collections
 
             if (CollectionHelper.ShouldDeallocate(m_AllocatorLabel))
             {
-                AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps);
+                AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps, typeof(NativeReferenceDisposeJob), "Safety");
                 AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
                 var jobHandle = new NativeReferenceDisposeJob { Data = m_Data, AllocatorLabel = m_AllocatorLabel.ToAllocator, Safety = m_Safety }.Schedule(inputDeps);
                 m_Data = null;

@@ -3,6 +3,7 @@
 // dependsOn)). As in Unity the iteration count is the list's Length read when the job starts, so a job scheduled
 // before the list is filled (by a dependency) iterates over the filled list.
 using System;
+using System.Collections.Generic;
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using UnityStandIns;
@@ -30,6 +31,17 @@ namespace Unity.Jobs
                 Restrict(ref m_Data);
                 m_List = list.m_ListData;
                 m_Safety = list.m_Safety;
+                // As in Unity, the job reads the list it takes its length from.
+                if (AtomicSafetyHandle.IsHandleValid(list.m_Safety))
+                {
+                    Accesses ??= new List<HandleAccess>();
+                    Accesses.Add(new HandleAccess
+                    {
+                        Node = list.m_Safety.versionNode, Reads = true, Writes = false,
+                        Field = typeof(T).Name + " (the list of IJobParallelForDefer.Schedule)",
+                        StaticSafetyId = list.m_Safety.staticSafetyId,
+                    });
+                }
             }
 
             protected override int GetLength()

@@ -205,7 +205,7 @@ namespace Unity.Collections
                 bool hasSafety = !AtomicSafetyHandle.IsDefaultValue(m_Safety);
                 if (hasSafety)
                 {
-                    AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps);
+                    AtomicSafetyHandle.CheckDisposeAfter(m_Safety, inputDeps, typeof(NativeArrayDisposeJob), "Safety");
                     AtomicSafetyHandle.BeginDeferredRelease(m_Safety);
                 }
                 var jobHandle = new NativeArrayDisposeJob { Buffer = m_Buffer, AllocatorLabel = m_AllocatorLabel, Safety = m_Safety, HasSafety = hasSafety }.Schedule(inputDeps);

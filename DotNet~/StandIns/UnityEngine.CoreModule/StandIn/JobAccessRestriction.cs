@@ -7,9 +7,11 @@
 // caller's own copy of the job is never touched. The same walk lists the job's handles and the access each keeps, for
 // JobSafetyTracker's checks between jobs. The walk of each job type is compiled once (a dynamic method taking the job
 // by reference), so Run allocates nothing, as in Unity.
-// Deviation: Unity's job debugger also tracks readers and writers across scheduled jobs (a job writing a container
-// another unfinished job reads); that is not modelled. Compiled only with ENABLE_UNITY_COLLECTIONS_CHECKS, as the
-// safety system is: the Benchmark configuration, which mirrors a player, pays nothing.
+// Deviations: the IJobParallelFor restriction of writes to a batch's own index range, the refusal at Schedule of a job
+// holding a released container or Temp memory (and, in some Unity versions, a container never created: the package's
+// jobs hold none, checked on every job its tests schedule), and NativeList's secondary-version bump when a job that
+// writes it is scheduled (stale AsArray() views) are not modelled. Compiled only with ENABLE_UNITY_COLLECTIONS_CHECKS, as the safety
+// system is: the Benchmark configuration, which mirrors a player, pays nothing.
 using System;
 using System.Collections.Generic;
 using System.Reflection;
@@ -64,6 +66,12 @@ namespace UnityStandIns
         internal static void ApplyForRun<T>(ref T job) where T : struct
         {
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
+            // A Run inside a job works on its caller's containers, which can never be its dependency: not checked.
+            if (Unity.Jobs.LowLevel.Unsafe.JobsUtility.IsExecutingJob)
+            {
+                Apply(ref job);
+                return;
+            }
             var accesses = t_RunAccesses ??= new List<HandleAccess>();
             accesses.Clear();
             Apply(ref job, accesses);
@@ -72,9 +80,14 @@ namespace UnityStandIns
 #endif
         }
 
+        /// <summary>True when the job type holds safety handles to restrict and track.</summary>
+        internal static bool HasHandles<T>() where T : struct => Plan<T>.Walk != null;
+
+#if ENABLE_UNITY_COLLECTIONS_CHECKS
         // Reused by Run on each thread, so that running a job allocates nothing.
         [ThreadStatic]
         static List<HandleAccess> t_RunAccesses;
+#endif
 
         delegate void Walk<T>(ref T job, List<HandleAccess> accesses);
 

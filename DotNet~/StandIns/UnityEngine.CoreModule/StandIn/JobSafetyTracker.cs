@@ -6,9 +6,11 @@
 //   job writes, throws InvalidOperationException unless that job is a dependency of the new one;
 // - one job holding the same container twice, once writable, throws (aliasing);
 // - reading on the main thread a container an unsynced job writes, or writing or disposing one an unsynced job
-//   reads or writes, throws InvalidOperationException naming the job to complete; Dispose(JobHandle) requires every
-//   unsynced user to be a dependency of its handle.
-// Fields marked [NativeDisableContainerSafetyRestriction] are not tracked, as in Unity. The check is decided by
+//   reads or writes, throws InvalidOperationException naming the job to complete; Dispose(JobHandle) is checked as the
+//   scheduling of its dispose job, which writes the container (JobScheduler.CheckDisposeJob).
+// Fields marked [NativeDisableContainerSafetyRestriction] are not tracked, as in Unity. Deviation: a job scheduled or
+// run from inside a job (Unity schedules from the main thread; what its debugger does there is not documented) is not
+// tracked. The check is decided by
 // the order of calls alone, never by whether a job happened to run already, so it is deterministic. Compiled only
 // with ENABLE_UNITY_COLLECTIONS_CHECKS (the containers' checks that call it are [Conditional]).
 using System;
@@ -95,11 +97,15 @@ namespace UnityStandIns
                     // The new job depends on every unsynced user (CheckSchedule), so it stands for them from now on.
                     if (access.Writes)
                     {
+                        Drop(record.Writer);
+                        foreach (var reader in record.Readers)
+                            Drop(reader);
                         record.Writer = user;
                         record.Readers.Clear();
                     }
                     else
                         record.Readers.Add(user);
+                    Interlocked.Increment(ref job.RecordCount);
                     SetTracked(access.Node, true);
                 }
             }
@@ -115,8 +121,17 @@ namespace UnityStandIns
                     if (!s_Records.TryGetValue(access.Node, out var record))
                         continue;
                     if (record.Writer != null && record.Writer.Job == job)
+                    {
+                        Drop(record.Writer);
                         record.Writer = null;
-                    record.Readers.RemoveAll(user => user.Job == job);
+                    }
+                    for (int i = record.Readers.Count - 1; i >= 0; i--)
+                    {
+                        if (record.Readers[i].Job != job)
+                            continue;
+                        Drop(record.Readers[i]);
+                        record.Readers.RemoveAt(i);
+                    }
                     if (record.IsEmpty)
                     {
                         s_Records.Remove(access.Node);
@@ -156,33 +171,26 @@ namespace UnityStandIns
             throw new InvalidOperationException($"The previously scheduled job {user.Job.Name} {userVerb} the {type} {user.Field}. You must call JobHandle.Complete() on the job {user.Job.Name}, before you can {action} the {type} safely.");
         }
 
-        /// <summary>Dispose(JobHandle): every unsynced user of the container must be a dependency of dependsOn.</summary>
-        internal static void CheckDisposeAfter(in AtomicSafetyHandle handle, JobNode dependency)
-        {
-            lock (s_Lock)
-            {
-                if (!s_Records.TryGetValue(handle.versionNode, out var record))
-                    return;
-                var ancestors = Ancestors(dependency);
-                string type = AtomicSafetyHandle.TypeName(handle.staticSafetyId);
-                if (record.Writer != null && !ancestors.Contains(record.Writer.Job))
-                    throw Conflict(record.Writer, "writes to", type, "Dispose", "deallocates", type);
-                foreach (var reader in record.Readers)
-                {
-                    if (!ancestors.Contains(reader.Job))
-                        throw Conflict(reader, "reads from", type, "Dispose", "deallocates", type);
-                }
-            }
-        }
-
         /// <summary>A released container's records go (its version node may be reused by a new container).</summary>
         internal static void Forget(IntPtr versionNode)
         {
             lock (s_Lock)
             {
-                if (s_Records.Remove(versionNode))
-                    SetTracked(versionNode, false);
+                if (!s_Records.TryGetValue(versionNode, out var record))
+                    return;
+                Drop(record.Writer);
+                foreach (var reader in record.Readers)
+                    Drop(reader);
+                s_Records.Remove(versionNode);
+                SetTracked(versionNode, false);
             }
+        }
+
+        // A record stops naming a job (under s_Lock).
+        static void Drop(User user)
+        {
+            if (user != null)
+                Interlocked.Decrement(ref user.Job.RecordCount);
         }
 
         static InvalidOperationException Conflict(User user, string userVerb, string type, string jobName, string verb, string field)

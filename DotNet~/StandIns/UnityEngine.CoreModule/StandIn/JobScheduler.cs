@@ -26,7 +26,8 @@ namespace UnityStandIns
         {
             JobType = typeof(T);
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
-            Accesses = new List<HandleAccess>();
+            if (JobAccessRestriction.HasHandles<T>())
+                Accesses = new List<HandleAccess>();
 #endif
             JobAccessRestriction.Apply(ref data, Accesses);
         }
@@ -106,7 +107,10 @@ namespace UnityStandIns
     internal sealed class JobNode
     {
         internal readonly ulong Id;
-        readonly JobWork m_Work;
+        // Dropped when the job finished: the safety system may keep the node longer (until it is synced), not its data.
+        JobWork m_Work;
+        readonly Type m_JobType;
+        readonly List<HandleAccess> m_Accesses;
         int m_Pending = 1; // one token held by the scheduler until all dependencies are registered
         int m_RunnersLeft;
         List<JobNode> m_Continuations = new List<JobNode>();
@@ -122,14 +126,19 @@ namespace UnityStandIns
         {
             Id = id;
             m_Work = work;
+            m_JobType = work?.JobType;
+            m_Accesses = work?.Accesses;
         }
 
-        internal string Name => m_Work?.JobType?.ToString() ?? "JobHandle.CombineDependencies";
+        internal string Name => m_JobType?.ToString() ?? "JobHandle.CombineDependencies";
 
-        internal List<HandleAccess> Accesses => m_Work?.Accesses;
+        internal List<HandleAccess> Accesses => m_Accesses;
+
+        // How many containers' records name this job as their writer or a reader (JobSafetyTracker, under its lock).
+        internal int RecordCount;
 
         // True while the job is recorded as a container's reader or writer.
-        internal bool IsTracked => !Synced && Accesses != null && Accesses.Count > 0;
+        internal bool IsTracked => !Synced && Volatile.Read(ref RecordCount) > 0;
 
         internal bool IsCompleted => m_Completed;
         internal JobFault Fault => Volatile.Read(ref m_Fault);
@@ -220,6 +229,7 @@ namespace UnityStandIns
                 continuations = m_Continuations;
                 m_Continuations = null;
                 m_Completed = true;
+                m_Work = null;
             }
             JobScheduler.OnCompleted(this);
             JobScheduler.WakeWaiters();
@@ -313,11 +323,23 @@ namespace UnityStandIns
                 JobSafetyTracker.CheckSchedule(jobType, accesses, null);
         }
 
-        /// <summary>Dispose(JobHandle): throws unless every unsynced user of the container is a dependency of dependsOn.</summary>
-        internal static void CheckDisposeAfter(in Unity.Collections.LowLevel.Unsafe.AtomicSafetyHandle handle, JobHandle dependsOn)
+        /// <summary>
+        /// Dispose(JobHandle): the check Unity makes when it schedules the dispose job (disposeJob, which writes the
+        /// container through its field) after dependsOn; the stand-in releases the handle before scheduling it.
+        /// </summary>
+        internal static void CheckDisposeJob(in Unity.Collections.LowLevel.Unsafe.AtomicSafetyHandle handle, Type disposeJob,
+            string field, JobHandle dependsOn)
         {
+            var accesses = new List<HandleAccess>
+            {
+                new HandleAccess
+                {
+                    Node = handle.versionNode, Reads = true, Writes = true, Field = disposeJob.Name + "." + field,
+                    StaticSafetyId = handle.staticSafetyId,
+                },
+            };
             lock (s_Nodes)
-                JobSafetyTracker.CheckDisposeAfter(handle, FindUnsynced(dependsOn));
+                JobSafetyTracker.CheckSchedule(disposeJob, accesses, FindUnsynced(dependsOn));
         }
 
         /// <summary>The job behind a handle while the safety system still needs it (null otherwise).</summary>

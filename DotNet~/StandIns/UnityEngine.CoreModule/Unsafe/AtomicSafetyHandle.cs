@@ -145,12 +145,15 @@ namespace Unity.Collections.LowLevel.Unsafe
                 UnityStandIns.JobSafetyTracker.CheckMainThread(handle, access);
         }
 
-        /// <summary>Dispose(JobHandle): every unsynced job using the container must be a dependency of inputDeps.</summary>
+        /// <summary>
+        /// Dispose(JobHandle): the container's dispose job (disposeJob, holding the handle in field) may be scheduled
+        /// after inputDeps only if every unsynced job using the container is one of its dependencies.
+        /// </summary>
         [Conditional("ENABLE_UNITY_COLLECTIONS_CHECKS")]
-        internal static void CheckDisposeAfter(AtomicSafetyHandle handle, Unity.Jobs.JobHandle inputDeps)
+        internal static void CheckDisposeAfter(AtomicSafetyHandle handle, Unity.Jobs.JobHandle inputDeps, Type disposeJob, string field)
         {
             if (IsValid(handle))
-                UnityStandIns.JobScheduler.CheckDisposeAfter(handle, inputDeps);
+                UnityStandIns.JobScheduler.CheckDisposeJob(handle, disposeJob, field, inputDeps);
         }
 
         /// <summary>The container type named by a static safety id, for error messages.</summary>

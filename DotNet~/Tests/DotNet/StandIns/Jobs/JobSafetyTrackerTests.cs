@@ -140,7 +140,8 @@ namespace RealtimeDestruction.Tests.StandIns.Jobs
             var values = NewArray();
             var write = new WriteJob { Values = values }.Schedule();
             Assert.That(() => values.Dispose(), RefusedUntilComplete);
-            Assert.That(() => values.Dispose(default(JobHandle)), RefusedAsARace);
+            Assert.That(() => values.Dispose(default(JobHandle)),
+                Throws.InstanceOf<InvalidOperationException>().With.Message.Contains("new job Unity.Collections.NativeArrayDisposeJob"));
             values.Dispose(write).Complete();
             write.Complete();
         }
@@ -188,6 +189,52 @@ namespace RealtimeDestruction.Tests.StandIns.Jobs
             else
                 Assert.That(() => job.Schedule(), aliasing);
             new TwoReadOnlyFieldsJob { A = values, B = values }.Schedule().Complete();
+            values.Dispose();
+        }
+
+        struct CountJob : IJobParallelForDefer
+        {
+            [NativeDisableContainerSafetyRestriction] public NativeArray<int> Visits;
+
+            public void Execute(int index) => Visits[index] += 1;
+        }
+
+        struct AddJob : IJob
+        {
+            public NativeList<int> List;
+
+            public void Execute() => List.Add(1);
+        }
+
+        struct RunInsideJob : IJob
+        {
+            public NativeArray<int> Values;
+
+            public void Execute() => new WriteJob { Values = Values }.Run();
+        }
+
+        [Test]
+        public void ADeferredJob_ReadsItsList()
+        {
+            var list = new NativeList<int>(4, Allocator.Persistent);
+            var visits = NewArray();
+            list.Add(0);
+            var count = new CountJob { Visits = visits }.Schedule(list, 1);
+            Assert.That(() => new AddJob { List = list }.Schedule(), RefusedAsARace);
+            Assert.That(() => list.Add(2), RefusedUntilComplete);
+            new AddJob { List = list }.Schedule(count).Complete();
+            Assert.That(visits[0], Is.EqualTo(1));
+            Assert.That(list.Length, Is.EqualTo(2));
+            list.Dispose();
+            visits.Dispose();
+        }
+
+        [Test]
+        public void RunInsideAJob_WorksOnTheJobsOwnContainers()
+        {
+            var values = NewArray();
+            new RunInsideJob { Values = values }.Schedule().Complete();
+            Assert.That(values[0], Is.EqualTo(1));
             values.Dispose();
         }
 
