@@ -58,10 +58,25 @@ namespace RealtimeDestruction.Core
         /// <summary>Snaps <paramref name="mesh"/> as the type says; returns how many vertices moved.</summary>
         public static int Snap(ref MeshBuffers mesh, ref PieceSnapScratch s)
         {
+            return Snap(ref mesh, null, ref s);
+        }
+
+        /// <summary>
+        /// <see cref="Snap(ref MeshBuffers, ref PieceSnapScratch)"/>, where <paramref name="apart"/> (one byte per
+        /// vertex, or null for none) marks the vertices the caller knows to have no vertex of the mesh at another
+        /// position within <see cref="Weld"/> in every coordinate (a Voronoi cell's input vertices far from every cell
+        /// face, <see cref="VoronoiLocalCut"/>): they are left out of the search, so only the rest pays for the grid.
+        /// Such a vertex keeps its position and is its own centre; for a mesh whose marked vertices are as the caller
+        /// says, the result is the whole search's, except that a marked vertex's exact twins (the same position at
+        /// another index) are not given one centre, so a triangle with two corners at one marked position (degenerate
+        /// already) is not dropped.
+        /// </summary>
+        public static int Snap(ref MeshBuffers mesh, byte* apart, ref PieceSnapScratch s)
+        {
             int vertices = mesh.Positions.Length, indices = mesh.Indices.Length;
             int moved = Snap((float3*)mesh.Positions.GetUnsafePtr(), (float*)mesh.Attributes.GetUnsafePtr(), mesh.Layout.Stride,
                 ref vertices, (int*)mesh.Indices.GetUnsafePtr(), ref indices, (SubMeshRange*)mesh.SubMeshes.GetUnsafePtr(),
-                mesh.SubMeshes.Length, ref s);
+                mesh.SubMeshes.Length, apart, ref s);
             mesh.Positions.ResizeUninitialized(vertices);
             mesh.Attributes.ResizeUninitialized(vertices * mesh.Layout.Stride);
             mesh.Indices.ResizeUninitialized(indices);
@@ -95,7 +110,7 @@ namespace RealtimeDestruction.Core
                 if (pieces[i].Generation > 0)
                 {
                     int pieceMoved = Snap(positions + vertexWrite, attributes + vertexWrite * stride, stride, ref e.VertexCount,
-                        indices + indexWrite, ref e.IndexCount, subMeshes + subMeshWrite, e.SubMeshCount, ref s);
+                        indices + indexWrite, ref e.IndexCount, subMeshes + subMeshWrite, e.SubMeshCount, null, ref s);
                     batch.Entries[i] = e;
                     if (pieceMoved > 0)
                     {
@@ -129,13 +144,14 @@ namespace RealtimeDestruction.Core
         /// <summary>
         /// Snaps one mesh given as buffers (sub-mesh ranges relative to <paramref name="indices"/>), compacting it in
         /// place: <paramref name="vertexCount"/> and <paramref name="indexCount"/> become the kept counts and the
-        /// ranges the kept triangles'. Returns how many vertices moved (0: nothing changed).
+        /// ranges the kept triangles'. <paramref name="apart"/>: as in <see cref="Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/>.
+        /// Returns how many vertices moved (0: nothing changed).
         /// </summary>
         public static int Snap(float3* positions, float* attributes, int stride, ref int vertexCount, int* indices,
-            ref int indexCount, SubMeshRange* subMeshes, int subMeshCount, ref PieceSnapScratch s)
+            ref int indexCount, SubMeshRange* subMeshes, int subMeshCount, byte* apart, ref PieceSnapScratch s)
         {
             int n = vertexCount;
-            if (n < 2 || !Grid(positions, n, ref s))
+            if (n < 2 || !Grid(positions, n, apart, ref s))
                 return 0;
             int* close = (int*)s.Close.GetUnsafePtr();
             // The cap vertices: those of the last sub-mesh's triangles.
@@ -236,14 +252,21 @@ namespace RealtimeDestruction.Core
         const int k_Twin = 1 << 30;
         const int k_CountMask = k_Twin - 1;
 
-        // Puts every finite vertex into the hash grid (s.CellKeys, s.CellHeads, s.Next) and counts its close vertices
-        // and twins into s.Close (each pair is met once, when its later vertex goes in); true when two vertices within
-        // the weld in every coordinate are not equal (something to snap).
-        static bool Grid(float3* positions, int n, ref PieceSnapScratch s)
+        // Puts every finite vertex not marked `apart` into the hash grid (s.CellKeys, s.CellHeads, s.Next) and counts
+        // its close vertices and twins into s.Close (each pair is met once, when its later vertex goes in); true when
+        // two vertices within the weld in every coordinate are not equal (something to snap). A marked vertex has
+        // s.Close 0 and no grid entry, so it is its own centre and no search finds it.
+        static bool Grid(float3* positions, int n, byte* apart, ref PieceSnapScratch s)
         {
             s.Next.ResizeUninitialized(n);
             s.Close.ResizeUninitialized(n);
-            int capacity = ExactPositionTable.Capacity(n);
+            int searched = n;
+            if (apart != null)
+                for (int v = 0; v < n; v++)
+                    searched -= apart[v] != 0 ? 1 : 0;
+            if (searched < 2)
+                return false;
+            int capacity = ExactPositionTable.Capacity(searched);
             s.CellKeys.ResizeUninitialized(capacity);
             s.CellHeads.ResizeUninitialized(capacity);
             int* next = (int*)s.Next.GetUnsafePtr();
@@ -257,6 +280,8 @@ namespace RealtimeDestruction.Core
             for (int v = 0; v < n; v++)
             {
                 next[v] = -1;
+                if (apart != null && apart[v] != 0)
+                    continue;
                 float3 p = positions[v];
                 if (!math.all(math.isfinite(p)))
                     continue;

@@ -1,5 +1,6 @@
 // Cuts one Voronoi cell out of a fracture's input pieces: the bisector planes of the other sites, one after the other.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -226,12 +227,13 @@ namespace RealtimeDestruction.Core
         // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
         // than the closedness weld are joined (PieceSnap). Without `merge` (the local kernel's parts, whose cell faces
         // are triangulated once already) the parts are only snapped.
-        static void AppendParts(int parts, bool merge, ref MeshBatch output, ref VoronoiWorkspace work)
+        static unsafe void AppendParts(int parts, bool merge, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             if (!merge && parts == 1)
             {
-                // One part with nothing to merge: snapped where it is, not copied through the batches.
-                PieceSnap.Snap(ref work.Current, ref work.Snap);
+                // One part with nothing to merge: snapped where it is, not copied through the batches, its input
+                // vertices far from every cell face left out of the snap's search (VoronoiLocalCut.FaceReach).
+                PieceSnap.Snap(ref work.Current, FarMask(work.Current.VertexCount, ref work.Local), ref work.Snap);
                 if (work.Current.IndexCount > 0)
                     output.Add(work.Current);
                 return;
@@ -270,6 +272,19 @@ namespace RealtimeDestruction.Core
             }
             work.Merged = merged;
             work.Unmerged = unmerged;
+        }
+
+        // One byte per vertex of the local kernel's output, 1 for those it copied from input vertices far from every
+        // cell face (VoronoiLocalScratch.FarOutput).
+        static unsafe byte* FarMask(int vertexCount, ref VoronoiLocalScratch local)
+        {
+            local.FarMask.ResizeUninitialized(vertexCount);
+            byte* mask = local.FarMask.GetUnsafePtr();
+            UnsafeUtility.MemClear(mask, vertexCount);
+            int* far = local.FarOutput.GetUnsafePtr();
+            for (int i = 0; i < local.FarOutput.Length; i++)
+                mask[far[i]] = 1;
+            return mask;
         }
 
         /// <summary>Planes among the nearest remaining sites' that <see cref="NextPlane"/> weighs for a large piece.</summary>

@@ -41,6 +41,18 @@ namespace RealtimeDestruction.Core
         /// corners and faces are then strictly outside the piece.</summary>
         public const float BoxMargin = 1e-3f;
 
+        /// <summary>
+        /// How far inside every face plane an input vertex must be (<see cref="VoronoiLocalScratch.Vertex.Far"/>) for
+        /// the snap to leave it out of its search: every point the kernel makes (an edge x plane or triangle x two
+        /// planes point, a polytope corner, a cap vertex at one of those) lies on a face plane to within its rounding,
+        /// far below <paramref name="scale"/> / 8192 (about a thousand units in the last place of the largest
+        /// coordinate or plane offset); a vertex within <see cref="PieceSnap.Weld"/> of it in every coordinate is
+        /// within sqrt(3) welds of that plane. So a far input vertex has no point the kernel made within the weld, and
+        /// the only vertices it could be close to are the input's own (an input whose own vertices are that close
+        /// keeps them there, as a piece kept whole keeps them).
+        /// </summary>
+        public static float FaceReach(float scale) => 4f * PieceSnap.Weld + scale * (1f / 8192f);
+
         const int k_MaxVertices = 1 << 27;
         const int k_MaxPlanes = 256;
 
@@ -96,7 +108,8 @@ namespace RealtimeDestruction.Core
             Candidates(grid, entry.IndexStart / 3, entry.IndexCount / 3, boxMin, boxMax, slack.x, ref s);
             // The edge x plane points: sized for about one per candidate triangle, so the map rarely grows.
             s.PointKeys.Reset(math.max(256, s.Candidates.Length));
-            var sides = new VertexSides(mesh, all, ref s);
+            s.FarOutput.Clear();
+            var sides = new VertexSides(mesh, all, math.max(math.cmax(math.abs(bounds.Min - grow)), math.cmax(math.abs(bounds.Max + grow))), ref s);
             VoronoiLocalScratch.Vertex* vx = sides.Vertices;
             int* indices = mesh.Indices;
             float3* positions = mesh.Positions;
@@ -325,7 +338,14 @@ namespace RealtimeDestruction.Core
             if (o >= 0)
                 return o;
             int point = vertex->Point;
-            o = point >= 0 ? OutVertex(point, ref output, ref s) : output.AddVertex(mesh.Positions[v], mesh.Attributes + (long)v * mesh.Layout.Stride);
+            if (point >= 0)
+                o = OutVertex(point, ref output, ref s);
+            else
+            {
+                o = output.AddVertex(mesh.Positions[v], mesh.Attributes + (long)v * mesh.Layout.Stride);
+                if (vertex->Far != 0)
+                    s.FarOutput.Add(o);
+            }
             vertex->Output = o;
             return o;
         }
@@ -340,8 +360,10 @@ namespace RealtimeDestruction.Core
             readonly float4* m_Planes;
             readonly int m_PlaneCount, m_Stamp;
             readonly ulong m_All;
+            // FaceReach over the largest of `scale` (the largest coordinate of the polytope's box) and the planes' offsets.
+            readonly float m_Reach;
 
-            public VertexSides(in MeshSource mesh, ulong all, ref VoronoiLocalScratch s)
+            public VertexSides(in MeshSource mesh, ulong all, float scale, ref VoronoiLocalScratch s)
             {
                 s.ActivePlanes.Clear();
                 for (int j = 0; j < s.Active.Length; j++)
@@ -350,7 +372,9 @@ namespace RealtimeDestruction.Core
                     float keep = s.Keep[k];
                     float4 plane = s.Planes[k];
                     s.ActivePlanes.Add(new float4(keep * plane.xyz, keep * plane.w));
+                    scale = math.max(scale, math.abs(plane.w));
                 }
+                m_Reach = FaceReach(scale);
                 Vertices = s.Vertices.GetUnsafePtr();
                 m_Positions = mesh.Positions;
                 m_Planes = s.ActivePlanes.GetUnsafePtr();
@@ -359,8 +383,9 @@ namespace RealtimeDestruction.Core
                 m_All = all;
             }
 
-            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], of Out: outside), once per
-            // call; false when it lies exactly on one (or a distance is not a number), and then nothing is recorded.
+            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], of Out: outside), and whether
+            // it is farther than FaceReach inside all of them, once per call; false when it lies exactly on one (or a
+            // distance is not a number), and then nothing is recorded.
             public bool Classify(int v)
             {
                 VoronoiLocalScratch.Vertex* vertex = Vertices + v;
@@ -368,6 +393,7 @@ namespace RealtimeDestruction.Core
                     return true;
                 float3 p = m_Positions[v];
                 ulong inside = 0, outside = 0;
+                float least = float.MaxValue;
                 for (int j = 0; j < m_PlaneCount; j++)
                 {
                     float4 plane = m_Planes[j];
@@ -375,6 +401,7 @@ namespace RealtimeDestruction.Core
                     ulong bit = 1UL << j;
                     inside |= d > 0f ? bit : 0UL;
                     outside |= d < 0f ? bit : 0UL;
+                    least = math.min(least, d);
                 }
                 if ((inside | outside) != m_All)
                     return false;
@@ -382,6 +409,7 @@ namespace RealtimeDestruction.Core
                 vertex->Out = outside;
                 vertex->Point = -1;
                 vertex->Output = -1;
+                vertex->Far = least > m_Reach ? (byte)1 : (byte)0;
                 vertex->Stamp = m_Stamp;
                 return true;
             }

@@ -94,7 +94,17 @@ namespace RealtimeDestruction.Core
             public int Point;
             public int Output;
             public int Stamp;
+            /// <summary>1 when the vertex is farther than <see cref="VoronoiLocalCut.FaceReach"/> inside every face
+            /// plane (no point the kernel makes can be within the weld of it).</summary>
+            public byte Far;
         }
+
+        /// <summary>The output vertices copied as they are from input vertices far from every face
+        /// (<see cref="Vertex.Far"/>), ascending: the snap leaves them out of its search
+        /// (<see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/>), and one byte per output vertex
+        /// marking them while the snap runs.</summary>
+        public NativeList<int> FarOutput;
+        public NativeList<byte> FarMask;
 
         public VoronoiLocalScratch(AllocatorManager.AllocatorHandle allocator)
         {
@@ -133,6 +143,8 @@ namespace RealtimeDestruction.Core
             Stamp = new NativeList<int>(1, allocator);
             Stamp.Add(0);
             Candidates = new NativeList<int>(256, allocator);
+            FarOutput = new NativeList<int>(256, allocator);
+            FarMask = new NativeList<byte>(256, allocator);
             Marks = new NativeList<ulong>(64, allocator);
             Slots = new NativeList<int>(64, allocator);
             Cap = new CapScratch(allocator);
@@ -184,6 +196,8 @@ namespace RealtimeDestruction.Core
             Vertices.Dispose();
             Stamp.Dispose();
             Candidates.Dispose();
+            FarOutput.Dispose();
+            FarMask.Dispose();
             Marks.Dispose();
             Slots.Dispose();
             Cap.Dispose();
