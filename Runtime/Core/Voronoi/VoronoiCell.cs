@@ -67,10 +67,17 @@ namespace RealtimeDestruction.Core
             SortOthers(sites, cell, ref work);
             for (int p = 0; p < input.Count; p++)
             {
+                // While the output is empty (the cell's first piece, and for a one-piece input its only one), the kernel
+                // writes straight into its buffers, which then hold the piece's mesh as a one-entry batch holds it, so
+                // a one-part result is snapped in place and becomes the entry without a copy.
+                bool inBatch = output.Count == 0;
+                MeshBuffers target = inBatch ? AsMesh(output) : work.Current;
                 int local = VoronoiLocalCut.Cut(input, p, grid, inputPieces[p].Bounds, sites, cell, inputClosed, options,
-                    work.Order, work.DistanceSq, ref work.Current, ref work.Local);
+                    work.Order, work.DistanceSq, ref target, ref work.Local);
                 if (local == VoronoiLocalCut.Failed)
                 {
+                    if (inBatch)
+                        output.Clear(input.Layout);
                     work.SequentialPieces++;
                     if (!CutPiece(input, p, inputPieces[p].Bounds, sites, cell, inputClosed, options, ref output, ref work))
                         notes |= FractureNotes.SectionUncapped;
@@ -78,13 +85,15 @@ namespace RealtimeDestruction.Core
                 else
                 {
                     work.LocalPieces++;
-                    if (local == VoronoiLocalCut.Whole)
-                        output.AddFrom(input, p);
-                    else if (local == VoronoiLocalCut.Clipped)
+                    int parts = local == VoronoiLocalCut.Clipped ? IslandSplitter.CountCutOutput(target, ref work.Islands) : 0;
+                    if (parts > 0)
+                        AppendParts(parts, false, ref target, inBatch, ref output, ref work);
+                    else
                     {
-                        int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
-                        if (parts > 0)
-                            AppendParts(parts, false, ref output, ref work);
+                        if (inBatch)
+                            output.Clear(input.Layout);
+                        if (local == VoronoiLocalCut.Whole)
+                            output.AddFrom(input, p);
                     }
                 }
                 while (work.EntryParent.Length < output.Count)
@@ -207,7 +216,7 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            AppendParts(parts, true, ref output, ref work);
+            AppendParts(parts, true, ref work.Current, false, ref output, ref work);
             return capped;
         }
 
@@ -226,26 +235,42 @@ namespace RealtimeDestruction.Core
         // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
         // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
         // than the closedness weld are joined (PieceSnap). Without `merge` (the local kernel's parts, whose cell faces
-        // are triangulated once already) the parts are only snapped.
-        static unsafe void AppendParts(int parts, bool merge, ref MeshBatch output, ref VoronoiWorkspace work)
+        // are triangulated once already) the parts are only snapped. `current` holds the parts: work.Current, or with
+        // `inBatch` the empty output's own buffers (AsMesh), which end as the output's entries.
+        static unsafe void AppendParts(int parts, bool merge, ref MeshBuffers current, bool inBatch, ref MeshBatch output,
+            ref VoronoiWorkspace work)
         {
             if (!merge && parts == 1)
             {
                 // One part with nothing to merge: snapped where it is, not copied through the batches, its input
                 // vertices far from every cell face left out of the snap's search (VoronoiLocalCut.FaceReach).
-                PieceSnap.Snap(ref work.Current, FarMask(work.Current.VertexCount, ref work.Local), ref work.Snap);
-                if (work.Current.IndexCount > 0)
-                    output.Add(work.Current);
+                PieceSnap.Snap(ref current, FarMask(current.VertexCount, ref work.Local), ref work.Snap);
+                if (inBatch)
+                {
+                    if (current.IndexCount > 0)
+                        output.Entries.Add(new MeshBatchEntry
+                        {
+                            VertexCount = current.VertexCount,
+                            IndexCount = current.IndexCount,
+                            SubMeshCount = current.SubMeshCount,
+                        });
+                    else
+                        output.Clear(output.Layout);
+                }
+                else if (current.IndexCount > 0)
+                    output.Add(current);
                 return;
             }
             var merged = work.Merged;
             var unmerged = work.Unmerged;
-            merged.Clear(work.Current.Layout);
-            unmerged.Clear(work.Current.Layout);
+            merged.Clear(current.Layout);
+            unmerged.Clear(current.Layout);
             if (parts == 1)
-                merged.Add(work.Current);
+                merged.Add(current);
             else
-                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
+                IslandSplitter.AppendCounted(current, parts, ref merged, ref work.Islands);
+            if (inBatch)
+                output.Clear(output.Layout);
             if (merge)
             {
                 for (int i = 0; i < merged.Count; i++)
@@ -272,6 +297,20 @@ namespace RealtimeDestruction.Core
             }
             work.Merged = merged;
             work.Unmerged = unmerged;
+        }
+
+        // The buffers of an empty batch as a mesh: what the kernel writes there is the batch's first entry's mesh (its
+        // indices and submesh ranges are relative to the entry's starts, all 0).
+        static MeshBuffers AsMesh(in MeshBatch batch)
+        {
+            return new MeshBuffers
+            {
+                Layout = batch.Layout,
+                Positions = batch.Positions,
+                Attributes = batch.Attributes,
+                Indices = batch.Indices,
+                SubMeshes = batch.SubMeshes,
+            };
         }
 
         // One byte per vertex of the local kernel's output, 1 for those it copied from input vertices far from every
