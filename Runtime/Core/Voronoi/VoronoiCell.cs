@@ -54,7 +54,7 @@ namespace RealtimeDestruction.Core
         /// their columns. For a closed input, a part whose volume is below <paramref name="volumeFloor"/> (the root's
         /// <see cref="FractureSettings.MinPieceVolumeFraction"/> of the input's volume; 0 joins nothing) joins the
         /// cell's largest part (<see cref="JoinDust"/>) before the budget is applied.</summary>
-        public static FractureNotes Cut(in MeshBatch input, in NativeList<FracturePiece> inputPieces, in VoronoiTriangleGrid grid,
+        public static unsafe FractureNotes Cut(in MeshBatch input, in NativeList<FracturePiece> inputPieces, in VoronoiTriangleGrid grid,
             in NativeList<float3> sites, int cell, int budget, bool inputClosed, double volumeFloor, in CutOptions options,
             ref MeshBatch output, ref NativeList<FracturePiece> outputPieces, ref VoronoiWorkspace work)
         {
@@ -85,9 +85,15 @@ namespace RealtimeDestruction.Core
                 else
                 {
                     work.LocalPieces++;
-                    int parts = local == VoronoiLocalCut.Clipped ? IslandSplitter.CountCutOutput(target, ref work.Islands) : 0;
+                    int parts = 0;
+                    byte* far = null;
+                    if (local == VoronoiLocalCut.Clipped)
+                    {
+                        far = FarMask(target.VertexCount, ref work.Local);
+                        parts = VoronoiPartLabeler.Label(target, far, ref work.Islands);
+                    }
                     if (parts > 0)
-                        AppendParts(parts, false, ref target, inBatch, ref output, ref work);
+                        AppendParts(parts, false, ref target, inBatch, far, ref output, ref work);
                     else
                     {
                         if (inBatch)
@@ -129,7 +135,7 @@ namespace RealtimeDestruction.Core
         // that the neighbouring cell, cut by the exact plane, overlaps or misses: the plane is put off (the others
         // cut the piece first, so its section is then another, smaller polygon) and tried once more at the end;
         // false when a section failed to close again and was taken as it was.
-        static bool CutPiece(in MeshBatch input, int p, Aabb bounds, in NativeList<float3> sites, int cell,
+        static unsafe bool CutPiece(in MeshBatch input, int p, Aabb bounds, in NativeList<float3> sites, int cell,
             bool inputClosed, in CutOptions options, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             bool capped = true, closed = inputClosed;
@@ -216,7 +222,7 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            AppendParts(parts, true, ref work.Current, false, ref output, ref work);
+            AppendParts(parts, true, ref work.Current, false, null, ref output, ref work);
             return capped;
         }
 
@@ -236,15 +242,16 @@ namespace RealtimeDestruction.Core
         // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
         // than the closedness weld are joined (PieceSnap). Without `merge` (the local kernel's parts, whose cell faces
         // are triangulated once already) the parts are only snapped. `current` holds the parts: work.Current, or with
-        // `inBatch` the empty output's own buffers (AsMesh), which end as the output's entries.
-        static unsafe void AppendParts(int parts, bool merge, ref MeshBuffers current, bool inBatch, ref MeshBatch output,
-            ref VoronoiWorkspace work)
+        // `inBatch` the empty output's own buffers (AsMesh), which end as the output's entries. `far`: the local
+        // kernel's vertices at far input positions (FarMask), or null.
+        static unsafe void AppendParts(int parts, bool merge, ref MeshBuffers current, bool inBatch, byte* far,
+            ref MeshBatch output, ref VoronoiWorkspace work)
         {
             if (!merge && parts == 1)
             {
                 // One part with nothing to merge: snapped where it is, not copied through the batches, its input
                 // vertices far from every cell face left out of the snap's search (VoronoiLocalCut.FaceReach).
-                PieceSnap.Snap(ref current, FarMask(current.VertexCount, ref work.Local), ref work.Snap);
+                PieceSnap.Snap(ref current, far, ref work.Snap);
                 if (inBatch)
                 {
                     if (current.IndexCount > 0)

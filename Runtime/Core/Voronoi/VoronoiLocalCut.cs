@@ -95,6 +95,7 @@ namespace RealtimeDestruction.Core
             s.PointPos.Clear();
             s.PointAttr.Clear();
             s.PointOut.Clear();
+            s.PointFar.Clear();
             s.PointPlanes.Clear();
             s.Sections.Clear();
             s.Triples.Clear();
@@ -135,7 +136,8 @@ namespace RealtimeDestruction.Core
                         continue;
                     if (!sides.Classify(a) || !sides.Classify(b) || !sides.Classify(c))
                         return Failed;
-                    if ((vx[a].Out & vx[b].Out & vx[c].Out) != 0)
+                    // Outside a plane: not inside it (a classified vertex is on one side of each plane).
+                    if ((~(vx[a].In | vx[b].In | vx[c].In) & all) != 0)
                         continue;
                     ulong crossing = ~(vx[a].In & vx[b].In & vx[c].In) & all;
                     if (crossing == 0)
@@ -305,6 +307,8 @@ namespace RealtimeDestruction.Core
             float* attributes = stride > 0 ? s.PointAttr.GetUnsafePtr() + (long)point * stride : s.Temp.GetUnsafePtr();
             o = output.AddVertex(s.PointPos[point], attributes);
             s.PointOut[point] = o;
+            if (s.PointFar[point] != 0)
+                s.FarOutput.Add(o);
             return o;
         }
 
@@ -383,7 +387,7 @@ namespace RealtimeDestruction.Core
                 m_All = all;
             }
 
-            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], of Out: outside), and whether
+            // Vertex v's sides of the active planes (bit j of In: inside plane Active[j], else outside it), and whether
             // it is farther than FaceReach inside all of them, once per call; false when it lies exactly on one (or a
             // distance is not a number), and then nothing is recorded.
             public bool Classify(int v)
@@ -406,7 +410,6 @@ namespace RealtimeDestruction.Core
                 if ((inside | outside) != m_All)
                     return false;
                 vertex->In = inside;
-                vertex->Out = outside;
                 vertex->Point = -1;
                 vertex->Output = -1;
                 vertex->Far = least > m_Reach ? (byte)1 : (byte)0;

@@ -12,6 +12,7 @@ namespace RealtimeDestruction.Core
             int id = s.PointPos.Length;
             s.PointPos.Add(position);
             s.PointOut.Add(-1);
+            s.PointFar.Add(0);
             s.PointPlanes.Add(planes);
             s.PointAttr.ResizeUninitialized((id + 1) * stride);
             return id;
@@ -29,6 +30,7 @@ namespace RealtimeDestruction.Core
             NewPoint(mesh.Positions[v], new int2(-1, -1), ref s, stride);
             // A vertex a kept triangle wrote already has its output vertex.
             s.PointOut[id] = vertex->Output;
+            s.PointFar[id] = vertex->Far;
             if (stride > 0)
                 UnsafeUtility.MemCpy(s.PointAttr.GetUnsafePtr() + (long)id * stride, mesh.Attributes + (long)v * stride,
                     stride * sizeof(float));

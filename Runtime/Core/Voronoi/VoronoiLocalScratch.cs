@@ -39,6 +39,8 @@ namespace RealtimeDestruction.Core
         public NativeList<float3> PointPos;
         public NativeList<float> PointAttr;
         public NativeList<int> PointOut;
+        /// <summary>Per point: 1 for an input vertex's point whose vertex is <see cref="Vertex.Far"/>.</summary>
+        public NativeList<byte> PointFar;
         public NativeList<int2> PointPlanes;
         public EdgeMap PointKeys;
         public NativeList<int> Crossing;
@@ -89,8 +91,8 @@ namespace RealtimeDestruction.Core
         /// yet), and the call's stamp when these are valid.</summary>
         public struct Vertex
         {
+            /// <summary>Bit j: inside active plane j; else outside it (a vertex on a plane is not classified).</summary>
             public ulong In;
-            public ulong Out;
             public int Point;
             public int Output;
             public int Stamp;
@@ -99,10 +101,11 @@ namespace RealtimeDestruction.Core
             public byte Far;
         }
 
-        /// <summary>The output vertices copied as they are from input vertices far from every face
-        /// (<see cref="Vertex.Far"/>), ascending: the snap leaves them out of its search
-        /// (<see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/>), and one byte per output vertex
-        /// marking them while the snap runs.</summary>
+        /// <summary>The output vertices at the positions of input vertices far from every face (<see cref="Vertex.Far"/>),
+        /// all of them, whether copied for a kept triangle or a clipped one's corner: the snap leaves them out of its
+        /// search (<see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/>) and the part labelling
+        /// looks them up only where a part can meet them (<see cref="VoronoiPartLabeler"/>); and one byte per output
+        /// vertex marking them.</summary>
         public NativeList<int> FarOutput;
         public NativeList<byte> FarMask;
 
@@ -126,6 +129,7 @@ namespace RealtimeDestruction.Core
             PointPos = new NativeList<float3>(256, allocator);
             PointAttr = new NativeList<float>(256, allocator);
             PointOut = new NativeList<int>(256, allocator);
+            PointFar = new NativeList<byte>(256, allocator);
             PointPlanes = new NativeList<int2>(256, allocator);
             PointKeys = new EdgeMap(256, allocator);
             Crossing = new NativeList<int>(32, allocator);
@@ -180,6 +184,7 @@ namespace RealtimeDestruction.Core
             PointPos.Dispose();
             PointAttr.Dispose();
             PointOut.Dispose();
+            PointFar.Dispose();
             PointPlanes.Dispose();
             PointKeys.Dispose();
             Crossing.Dispose();

@@ -1,5 +1,6 @@
-// The snap of a Voronoi cell's part searches only the vertices near the cell faces: the input vertices it leaves out
-// have no vertex within the weld, and the snap's result is the whole search's.
+// A Voronoi cell's input vertices far from its faces: no vertex of the cell's result within the weld of one, none at
+// its position but another far one; the snap that leaves them out of its search and the part labelling that looks them
+// up only where a part can meet them give the whole search's results.
 using System.Collections.Generic;
 using NUnit.Framework;
 using RealtimeDestruction.Core;
@@ -10,15 +11,18 @@ using Unity.Mathematics;
 namespace RealtimeDestruction.Tests.Core.Voronoi
 {
     [Timeout(120000)]
-    public class VoronoiSnapSearchTests
+    public class VoronoiFarVertexTests
     {
         /// <summary>
         /// Every cell of the whole input cut by the local kernel (<see cref="VoronoiLocalCut.Cut"/>): every output vertex
         /// it copied from an input vertex far from the cell faces (<see cref="VoronoiLocalScratch.FarOutput"/>, beyond
         /// <see cref="VoronoiLocalCut.FaceReach"/>) has no vertex of the cell's result at another position within the weld
         /// in every coordinate (what <see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/> takes
-        /// on trust), and a one-part result snapped with those vertices left out of the search is the whole search's
-        /// result bit for bit, its positions, attributes, indices and submeshes. The bunny has one-part cells the snap
+        /// on trust) and no vertex that is not far shares a far one's exact position (what
+        /// <see cref="VoronoiPartLabeler"/> takes on trust); the labeller's parts are
+        /// <see cref="IslandSplitter.CountCutOutput"/>'s (count, triangle parts and vertex parts); and a one-part result
+        /// snapped with those vertices left out of the search is the whole search's result bit for bit, its positions,
+        /// attributes, indices and submeshes. The bunny has one-part cells the snap
         /// changes (13 of 48), so the comparison covers a snap that moves vertices; every mesh has far vertices, so it
         /// covers a search that leaves some out.
         /// </summary>
@@ -27,7 +31,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         [TestCase("fandisk.obj", 128, 3u, false)]
         [TestCase("spot.obj", 64, 1u, false)]
         [TestCase("rocker-arm.obj", 64, 1u, false)]
-        public void FarVerticesHaveNoCloseVertex_SnapMatchesTheWholeSearch(string name, int cells, uint seed, bool snaps)
+        public void FarVerticesApart_LabelsAndSnapMatchTheWholeSearch(string name, int cells, uint seed, bool snaps)
         {
             var mesh = TestMeshes.Load(name, Allocator.Persistent);
             var settings = VoronoiInvariants.SettingsFor(mesh, cells, seed, 0.5f);
@@ -40,6 +44,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
             var whole = new MeshBuffers(mesh.Layout, 64, 64, 4, Allocator.Persistent);
             var near = new MeshBuffers(mesh.Layout, 64, 64, 4, Allocator.Persistent);
             var wholeSnap = new PieceSnapScratch(Allocator.Persistent);
+            var wholeIslands = new IslandScratch(Allocator.Persistent);
             try
             {
                 mesh.SubMeshes.Add(new SubMeshRange(mesh.IndexCount, 0));
@@ -51,7 +56,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                 options.InteriorSubMesh = mesh.SubMeshCount - 1;
                 options.Split = SplitMode.ThreeWay;
                 bool closed = name != "stanford-bunny.obj";
-                int compared = 0, snapped = 0, far = 0;
+                int compared = 0, snapped = 0, far = 0, several = 0;
                 for (int cell = 0; cell < sites.Length; cell++)
                 {
                     NearestFirst(sites, cell, ref order, ref distanceSq);
@@ -60,16 +65,32 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                     if (result != VoronoiLocalCut.Clipped)
                         continue;
                     far += work.Local.FarOutput.Length;
-                    AssertFarVerticesApart(work.Current, work.Local.FarOutput, name + " cell " + cell);
-                    if (IslandSplitter.CountCutOutput(work.Current, ref work.Islands) != 1)
+                    string what = name + " cell " + cell;
+                    var mask = new byte[work.Current.VertexCount];
+                    foreach (int v in work.Local.FarOutput)
+                        mask[v] = 1;
+                    AssertFarVerticesApart(work.Current, work.Local.FarOutput, what);
+                    AssertFarPositionsOnlyFar(work.Current, mask, what);
+                    int parts = IslandSplitter.CountCutOutput(work.Current, ref wholeIslands), labelled;
+                    unsafe
+                    {
+                        fixed (byte* m = mask)
+                            labelled = VoronoiPartLabeler.Label(work.Current, m, ref work.Islands);
+                    }
+                    Assert.That(labelled, Is.EqualTo(parts), what + ": parts");
+                    if (parts > 1)
+                    {
+                        int triangles = work.Current.IndexCount / 3, vertices = work.Current.VertexCount;
+                        Assert.That(Prefix(work.Islands.TrianglePart, triangles), Is.EqualTo(Prefix(wholeIslands.TrianglePart, triangles)), what + ": triangle parts");
+                        Assert.That(Prefix(work.Islands.VertexPart, vertices), Is.EqualTo(Prefix(wholeIslands.VertexPart, vertices)), what + ": vertex parts");
+                        several++;
+                    }
+                    if (parts != 1)
                         continue;
                     copies.Clear(mesh.Layout);
                     copies.Add(work.Current);
                     copies.CopyTo(0, ref whole);
                     copies.CopyTo(0, ref near);
-                    var mask = new byte[work.Current.VertexCount];
-                    foreach (int v in work.Local.FarOutput)
-                        mask[v] = 1;
                     int movedWhole = PieceSnap.Snap(ref whole, ref wholeSnap);
                     int movedNear;
                     unsafe
@@ -77,7 +98,6 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                         fixed (byte* m = mask)
                             movedNear = PieceSnap.Snap(ref near, m, ref work.Snap);
                     }
-                    string what = name + " cell " + cell;
                     Assert.That(movedNear, Is.EqualTo(movedWhole), what + ": vertices moved");
                     Assert.That(Bits(near.Positions.AsArray()), Is.EqualTo(Bits(whole.Positions.AsArray())), what + ": positions");
                     Assert.That(near.Attributes.AsArray().ToArray(), Is.EqualTo(whole.Attributes.AsArray().ToArray()), what + ": attributes");
@@ -87,7 +107,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                     snapped += movedWhole > 0 ? 1 : 0;
                 }
                 TestContext.Out.WriteLine(name + " into " + cells + " cells: " + compared + " one-part cells compared, " +
-                    snapped + " of them snapped, " + far + " far vertices left out");
+                    snapped + " of them snapped, " + several + " cells of several parts, " + far + " far vertices left out");
                 Assert.That(compared, Is.GreaterThan(sites.Length / 2), name + ": one-part cells");
                 Assert.That(far, Is.GreaterThan(mesh.VertexCount / 2), name + ": vertices the search left out");
                 if (snaps)
@@ -95,6 +115,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
             }
             finally
             {
+                wholeIslands.Dispose();
                 wholeSnap.Dispose();
                 near.Dispose();
                 whole.Dispose();
@@ -188,6 +209,26 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                             Assert.That(math.all(p == q), Is.True, what + ": far vertex " + v + " has vertex " + byX[i] + " within the weld");
                     }
             }
+        }
+
+        static int[] Prefix(NativeList<int> list, int count)
+        {
+            var values = new int[count];
+            for (int i = 0; i < count; i++)
+                values[i] = list[i];
+            return values;
+        }
+
+        // No vertex that is not marked far lies at the exact position of a marked one.
+        static void AssertFarPositionsOnlyFar(in MeshBuffers mesh, byte[] far, string what)
+        {
+            var farPositions = new HashSet<float3>();
+            for (int v = 0; v < mesh.VertexCount; v++)
+                if (far[v] != 0)
+                    farPositions.Add(mesh.Positions[v]);
+            for (int v = 0; v < mesh.VertexCount; v++)
+                if (far[v] == 0)
+                    Assert.That(farPositions.Contains(mesh.Positions[v]), Is.False, what + ": vertex " + v + " at a far vertex's position, not far");
         }
 
         static uint[] Bits(NativeArray<float3> positions)
