@@ -62,27 +62,28 @@ namespace RealtimeDestruction.Core
                 // off), so they wait for the closedness check as well as the tree and the grid. The cell of rank r runs on
                 // workspace r % chains after the cell of rank r - chains.
                 JobHandle after = Combine(Combine(treeHandle, closedHandle, schedule), gridHandle, schedule);
-                int interior = input.SubMeshes.Length;
+                // One job value, its per-cell fields set before each is handed over (by value): a cell job is about
+                // 9 KB of container handles (its workspace's), and a fresh one per cell would be cleared first each time.
+                var job = new VoronoiCellJob
+                {
+                    Root = m_Slots[0].Meshes,
+                    RootPieces = m_Slots[0].Pieces,
+                    Grid = m_TriangleGrid,
+                    RootBudget = m_Slots[0].Budget,
+                    Sites = m_Sites,
+                    InputClosed = m_InputClosed,
+                    CellOfRank = m_CellOfRank,
+                    InteriorSubMesh = input.SubMeshes.Length,
+                    Settings = clamped,
+                };
                 for (int rank = 0; rank < cells; rank++)
                 {
                     JobHandle dependsOnJobs = rank >= chains ? Combine(after, m_Handles[1 + rank - chains], schedule) : after;
-                    var job = new VoronoiCellJob
-                    {
-                        Root = m_Slots[0].Meshes,
-                        RootPieces = m_Slots[0].Pieces,
-                        Grid = m_TriangleGrid,
-                        RootBudget = m_Slots[0].Budget,
-                        Sites = m_Sites,
-                        InputClosed = m_InputClosed,
-                        CellOfRank = m_CellOfRank,
-                        Rank = rank,
-                        InteriorSubMesh = interior,
-                        Settings = clamped,
-                        Output = m_Slots[1 + rank].Meshes,
-                        OutputPieces = m_Slots[1 + rank].Pieces,
-                        Work = m_VoronoiWorkspaces[rank % chains],
-                        Notes = m_Slots[1 + rank].Notes,
-                    };
+                    job.Rank = rank;
+                    job.Output = m_Slots[1 + rank].Meshes;
+                    job.OutputPieces = m_Slots[1 + rank].Pieces;
+                    job.Work = m_VoronoiWorkspaces[rank % chains];
+                    job.Notes = m_Slots[1 + rank].Notes;
                     m_Handles[1 + rank] = ScheduleOrRun(job, dependsOnJobs, schedule);
                 }
                 ScheduleResult(1, cells, clamped.Density, closedHandle, schedule, ref allMass, ref reserved, ref gathered);
