@@ -90,7 +90,7 @@ namespace RealtimeDestruction.Core
                     if (local == VoronoiLocalCut.Clipped)
                     {
                         far = FarMask(target.VertexCount, ref work.Local);
-                        parts = VoronoiPartLabeler.Label(target, far, ref work.Islands);
+                        parts = IslandLabeler.Label(target, far, ref work.Islands);
                     }
                     if (parts > 0)
                         AppendParts(parts, false, ref target, inBatch, far, ref output, ref work);

@@ -104,7 +104,7 @@ namespace RealtimeDestruction.Core
         /// <summary>The output vertices at the positions of input vertices far from every face (<see cref="Vertex.Far"/>),
         /// all of them, whether copied for a kept triangle or a clipped one's corner: the snap leaves them out of its
         /// search (<see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/>) and the part labelling
-        /// looks them up only where a part can meet them (<see cref="VoronoiPartLabeler"/>); and one byte per output
+        /// looks them up only where a part can meet them (<see cref="IslandLabeler.Label(in MeshBuffers, byte*, ref IslandScratch)"/>); and one byte per output
         /// vertex marking them.</summary>
         public NativeList<int> FarOutput;
         public NativeList<byte> FarMask;

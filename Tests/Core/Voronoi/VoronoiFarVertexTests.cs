@@ -19,7 +19,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
         /// <see cref="VoronoiLocalCut.FaceReach"/>) has no vertex of the cell's result at another position within the weld
         /// in every coordinate (what <see cref="PieceSnap.Snap(ref MeshBuffers, byte*, ref PieceSnapScratch)"/> takes
         /// on trust) and no vertex that is not far shares a far one's exact position (what
-        /// <see cref="VoronoiPartLabeler"/> takes on trust); the labeller's parts are
+        /// <see cref="IslandLabeler.Label(in MeshBuffers, byte*, ref IslandScratch)"/> takes on trust); the labeller's parts are
         /// <see cref="IslandSplitter.CountCutOutput"/>'s (count, triangle parts and vertex parts); and a one-part result
         /// snapped with those vertices left out of the search is the whole search's result bit for bit, its positions,
         /// attributes, indices and submeshes. The bunny has one-part cells the snap
@@ -75,7 +75,7 @@ namespace RealtimeDestruction.Tests.Core.Voronoi
                     unsafe
                     {
                         fixed (byte* m = mask)
-                            labelled = VoronoiPartLabeler.Label(work.Current, m, ref work.Islands);
+                            labelled = IslandLabeler.Label(work.Current, m, ref work.Islands);
                     }
                     Assert.That(labelled, Is.EqualTo(parts), what + ": parts");
                     if (parts > 1)

@@ -23,9 +23,28 @@ namespace RealtimeDestruction.Core
                 mesh.IndexCount, ref scratch);
         }
 
+        /// <summary>
+        /// The same parts of a mesh a Voronoi cell's local kernel wrote (<see cref="VoronoiLocalCut"/>), given which of
+        /// its vertices lie at input positions far from every cell face (<paramref name="far"/>: one byte per vertex, 1
+        /// for those; <see cref="VoronoiLocalScratch.FarOutput"/>, all of them whichever way the kernel wrote them).
+        /// Two vertices at one exact position are both far or both not (a point the kernel makes lies on a face within
+        /// its rounding, far below <see cref="VoronoiLocalCut.FaceReach"/>), so when no vertex outside the largest set is
+        /// far, the far vertices inside it can not share a position with one outside and are not looked up in step 2:
+        /// the joins, so the parts, are the same. 0 for an empty mesh or a scratch not created.
+        /// </summary>
+        public static int Label(in MeshBuffers mesh, byte* far, ref IslandScratch scratch)
+        {
+            if (!scratch.IsCreated || mesh.VertexCount == 0 || mesh.IndexCount == 0)
+                return 0;
+            return Label(mesh.Positions.GetUnsafeReadOnlyPtr(), mesh.VertexCount, mesh.Indices.GetUnsafeReadOnlyPtr(),
+                mesh.IndexCount, ref scratch, far);
+        }
+
         /// <summary><see cref="Label(in MeshBuffers, ref IslandScratch)"/> of a mesh given by its buffers (indices
-        /// relative to <paramref name="positions"/>), such as the tail of a batch a cut has just written.</summary>
-        public static int Label(float3* positions, int vertexCount, int* indices, int indexCount, ref IslandScratch scratch)
+        /// relative to <paramref name="positions"/>), such as the tail of a batch a cut has just written; with
+        /// <paramref name="far"/>, as <see cref="Label(in MeshBuffers, byte*, ref IslandScratch)"/>.</summary>
+        public static int Label(float3* positions, int vertexCount, int* indices, int indexCount, ref IslandScratch scratch,
+            byte* far = null)
         {
             int triangleCount = indexCount / 3;
 
@@ -59,7 +78,7 @@ namespace RealtimeDestruction.Core
                 if (parent[v] < 0 && (largest < 0 || parent[v] < parent[largest]))
                     largest = v;
             int outside = vertexCount + parent[largest];
-            sets -= JoinSharedPositions(positions, vertexCount, parent, largest, outside, ref scratch);
+            sets -= JoinSharedPositions(positions, vertexCount, parent, largest, outside, far, ref scratch);
             if (sets == 1)
                 return 1;
 
@@ -87,9 +106,10 @@ namespace RealtimeDestruction.Core
 
         // Step 2 of Label: joins every set that has a vertex at the exact position of a vertex of another set, and
         // returns how many joins it made. Load factor at most 1/2, linear probing; the table holds one vertex per
-        // distinct position outside the largest set.
+        // distinct position outside the largest set. With far (may be null), the far vertices inside the largest set
+        // are not looked up while no far vertex is outside it.
         static int JoinSharedPositions(float3* positions, int vertexCount, int* parent, int largest, int outside,
-            ref IslandScratch scratch)
+            byte* far, ref IslandScratch scratch)
         {
             // Which vertices are in the largest set, fixed before any join moves roots.
             scratch.VertexPart.ResizeUninitialized(vertexCount);
@@ -102,11 +122,13 @@ namespace RealtimeDestruction.Core
             scratch.Table.ResizeUninitialized(capacity);
             int* table = scratch.Table.GetUnsafePtr();
             UnsafeUtility.MemSet(table, 0xFF, (long)capacity * sizeof(int));
-            int joins = 0;
+            int joins = 0, farOutside = 0;
             for (int v = 0; v < vertexCount; v++)
             {
                 if (inLargest[v] != 0)
                     continue;
+                if (far != null)
+                    farOutside += far[v];
                 int same = ExactPositionTable.Find(table, mask, positions, positions[v], out int slot);
                 if (same < 0)
                     table[slot] = v;
@@ -115,7 +137,7 @@ namespace RealtimeDestruction.Core
             }
             for (int v = 0; v < vertexCount; v++)
             {
-                if (inLargest[v] == 0)
+                if (inLargest[v] == 0 || (far != null && farOutside == 0 && far[v] != 0))
                     continue;
                 int same = ExactPositionTable.Find(table, mask, positions, positions[v], out _);
                 if (same >= 0 && UnionFind.UnionBySize(parent, vertexCount, same, v))
