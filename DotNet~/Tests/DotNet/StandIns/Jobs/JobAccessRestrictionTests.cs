@@ -170,18 +170,20 @@ namespace RealtimeDestruction.Tests.StandIns.Jobs
                 Assert.That(run, Throws.Nothing, action.ToString());
         }
 
+        static void Execute<T>(T job, bool schedule) where T : struct, IJob
+        {
+            if (schedule)
+                job.Schedule().Complete();
+            else
+                job.Run();
+        }
+
         [Test]
         public void ReadOnlyFields_AllowReadsAndRefuseWrites_InRunAndSchedule([Values] Access action, [Values] bool schedule)
         {
             var buffers = NewBuffers();
             var job = new ReadOnlyFieldsJob { Array = buffers.Array, List = buffers.List, Action = action };
-            AssertOutcome(() =>
-            {
-                if (schedule)
-                    job.Schedule().Complete();
-                else
-                    job.Run();
-            }, action);
+            AssertOutcome(() => Execute(job, schedule), action);
             Dispose(buffers);
         }
 
@@ -190,13 +192,7 @@ namespace RealtimeDestruction.Tests.StandIns.Jobs
         {
             var buffers = NewBuffers();
             var job = new ReadOnlyNestedJob { Data = new Nested { Inner = buffers }, Action = action };
-            AssertOutcome(() =>
-            {
-                if (schedule)
-                    job.Schedule().Complete();
-                else
-                    job.Run();
-            }, action);
+            AssertOutcome(() => Execute(job, schedule), action);
             Dispose(buffers);
         }
 
