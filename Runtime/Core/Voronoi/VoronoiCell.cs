@@ -1,5 +1,6 @@
 // Cuts one Voronoi cell out of a fracture's input pieces: the bisector planes of the other sites, one after the other.
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace RealtimeDestruction.Core
@@ -53,7 +54,7 @@ namespace RealtimeDestruction.Core
         /// their columns. For a closed input, a part whose volume is below <paramref name="volumeFloor"/> (the root's
         /// <see cref="FractureSettings.MinPieceVolumeFraction"/> of the input's volume; 0 joins nothing) joins the
         /// cell's largest part (<see cref="JoinDust"/>) before the budget is applied.</summary>
-        public static FractureNotes Cut(in MeshBatch input, in NativeList<FracturePiece> inputPieces, in VoronoiTriangleGrid grid,
+        public static unsafe FractureNotes Cut(in MeshBatch input, in NativeList<FracturePiece> inputPieces, in VoronoiTriangleGrid grid,
             in NativeList<float3> sites, int cell, int budget, bool inputClosed, double volumeFloor, in CutOptions options,
             ref MeshBatch output, ref NativeList<FracturePiece> outputPieces, ref VoronoiWorkspace work)
         {
@@ -66,10 +67,17 @@ namespace RealtimeDestruction.Core
             SortOthers(sites, cell, ref work);
             for (int p = 0; p < input.Count; p++)
             {
+                // While the output is empty (the cell's first piece, and for a one-piece input its only one), the kernel
+                // writes straight into its buffers, which then hold the piece's mesh as a one-entry batch holds it, so
+                // a one-part result is snapped in place and becomes the entry without a copy.
+                bool inBatch = output.Count == 0;
+                MeshBuffers target = inBatch ? AsMesh(output) : work.Current;
                 int local = VoronoiLocalCut.Cut(input, p, grid, inputPieces[p].Bounds, sites, cell, inputClosed, options,
-                    work.Order, work.DistanceSq, ref work.Current, ref work.Local);
+                    work.Order, work.DistanceSq, ref target, ref work.Local);
                 if (local == VoronoiLocalCut.Failed)
                 {
+                    if (inBatch)
+                        output.Clear(input.Layout);
                     work.SequentialPieces++;
                     if (!CutPiece(input, p, inputPieces[p].Bounds, sites, cell, inputClosed, options, ref output, ref work))
                         notes |= FractureNotes.SectionUncapped;
@@ -77,13 +85,21 @@ namespace RealtimeDestruction.Core
                 else
                 {
                     work.LocalPieces++;
-                    if (local == VoronoiLocalCut.Whole)
-                        output.AddFrom(input, p);
-                    else if (local == VoronoiLocalCut.Clipped)
+                    int parts = 0;
+                    byte* far = null;
+                    if (local == VoronoiLocalCut.Clipped)
                     {
-                        int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
-                        if (parts > 0)
-                            AppendParts(parts, false, ref output, ref work);
+                        far = FarMask(target.VertexCount, ref work.Local);
+                        parts = IslandLabeler.Label(target, far, ref work.Islands);
+                    }
+                    if (parts > 0)
+                        AppendParts(parts, false, ref target, inBatch, far, ref output, ref work);
+                    else
+                    {
+                        if (inBatch)
+                            output.Clear(input.Layout);
+                        if (local == VoronoiLocalCut.Whole)
+                            output.AddFrom(input, p);
                     }
                 }
                 while (work.EntryParent.Length < output.Count)
@@ -119,7 +135,7 @@ namespace RealtimeDestruction.Core
         // that the neighbouring cell, cut by the exact plane, overlaps or misses: the plane is put off (the others
         // cut the piece first, so its section is then another, smaller polygon) and tried once more at the end;
         // false when a section failed to close again and was taken as it was.
-        static bool CutPiece(in MeshBatch input, int p, Aabb bounds, in NativeList<float3> sites, int cell,
+        static unsafe bool CutPiece(in MeshBatch input, int p, Aabb bounds, in NativeList<float3> sites, int cell,
             bool inputClosed, in CutOptions options, ref MeshBatch output, ref VoronoiWorkspace work)
         {
             bool capped = true, closed = inputClosed;
@@ -206,7 +222,7 @@ namespace RealtimeDestruction.Core
             int parts = IslandSplitter.CountCutOutput(work.Current, ref work.Islands);
             if (parts == 0)
                 return capped;
-            AppendParts(parts, true, ref output, ref work);
+            AppendParts(parts, true, ref work.Current, false, null, ref output, ref work);
             return capped;
         }
 
@@ -225,25 +241,43 @@ namespace RealtimeDestruction.Core
         // cap triangles, but a region that is not exactly planar moves slivers of both signs that a later cut keeps
         // only some of: fandisk into 128 cells, seed 3, then lost 3e-6 of its volume.) Then each part's vertices closer
         // than the closedness weld are joined (PieceSnap). Without `merge` (the local kernel's parts, whose cell faces
-        // are triangulated once already) the parts are only snapped.
-        static void AppendParts(int parts, bool merge, ref MeshBatch output, ref VoronoiWorkspace work)
+        // are triangulated once already) the parts are only snapped. `current` holds the parts: work.Current, or with
+        // `inBatch` the empty output's own buffers (AsMesh), which end as the output's entries. `far`: the local
+        // kernel's vertices at far input positions (FarMask), or null.
+        static unsafe void AppendParts(int parts, bool merge, ref MeshBuffers current, bool inBatch, byte* far,
+            ref MeshBatch output, ref VoronoiWorkspace work)
         {
             if (!merge && parts == 1)
             {
-                // One part with nothing to merge: snapped where it is, not copied through the batches.
-                PieceSnap.Snap(ref work.Current, ref work.Snap);
-                if (work.Current.IndexCount > 0)
-                    output.Add(work.Current);
+                // One part with nothing to merge: snapped where it is, not copied through the batches, its input
+                // vertices far from every cell face left out of the snap's search (VoronoiLocalCut.FaceReach).
+                PieceSnap.Snap(ref current, far, ref work.Snap);
+                if (inBatch)
+                {
+                    if (current.IndexCount > 0)
+                        output.Entries.Add(new MeshBatchEntry
+                        {
+                            VertexCount = current.VertexCount,
+                            IndexCount = current.IndexCount,
+                            SubMeshCount = current.SubMeshCount,
+                        });
+                    else
+                        output.Clear(output.Layout);
+                }
+                else if (current.IndexCount > 0)
+                    output.Add(current);
                 return;
             }
             var merged = work.Merged;
             var unmerged = work.Unmerged;
-            merged.Clear(work.Current.Layout);
-            unmerged.Clear(work.Current.Layout);
+            merged.Clear(current.Layout);
+            unmerged.Clear(current.Layout);
             if (parts == 1)
-                merged.Add(work.Current);
+                merged.Add(current);
             else
-                IslandSplitter.AppendCounted(work.Current, parts, ref merged, ref work.Islands);
+                IslandSplitter.AppendCounted(current, parts, ref merged, ref work.Islands);
+            if (inBatch)
+                output.Clear(output.Layout);
             if (merge)
             {
                 for (int i = 0; i < merged.Count; i++)
@@ -270,6 +304,33 @@ namespace RealtimeDestruction.Core
             }
             work.Merged = merged;
             work.Unmerged = unmerged;
+        }
+
+        // The buffers of an empty batch as a mesh: what the kernel writes there is the batch's first entry's mesh (its
+        // indices and submesh ranges are relative to the entry's starts, all 0).
+        static MeshBuffers AsMesh(in MeshBatch batch)
+        {
+            return new MeshBuffers
+            {
+                Layout = batch.Layout,
+                Positions = batch.Positions,
+                Attributes = batch.Attributes,
+                Indices = batch.Indices,
+                SubMeshes = batch.SubMeshes,
+            };
+        }
+
+        // One byte per vertex of the local kernel's output, 1 for those it copied from input vertices far from every
+        // cell face (VoronoiLocalScratch.FarOutput).
+        static unsafe byte* FarMask(int vertexCount, ref VoronoiLocalScratch local)
+        {
+            local.FarMask.ResizeUninitialized(vertexCount);
+            byte* mask = local.FarMask.GetUnsafePtr();
+            UnsafeUtility.MemClear(mask, vertexCount);
+            int* far = local.FarOutput.GetUnsafePtr();
+            for (int i = 0; i < local.FarOutput.Length; i++)
+                mask[far[i]] = 1;
+            return mask;
         }
 
         /// <summary>Planes among the nearest remaining sites' that <see cref="NextPlane"/> weighs for a large piece.</summary>
