@@ -222,8 +222,10 @@ namespace RealtimeDestruction.Core
                     int z = cz + ((corner & 4) != 0 ? sz : 0);
                     int slot = (int)(HashCell(x, y, z) & (uint)mask);
                     int head = -1;
+                    int probesLeft = mask + 1;
                     while (heads[slot] >= 0)
                     {
+                        KernelChecks.Step(ref probesLeft);
                         int3 k = keys[slot];
                         if (k.x == x && k.y == y && k.z == z)
                         {
@@ -232,8 +234,10 @@ namespace RealtimeDestruction.Core
                         }
                         slot = (slot + 1) & mask;
                     }
+                    int chainLeft = count;
                     for (int j = head; j >= 0; j = next[j])
                     {
+                        KernelChecks.Step(ref chainLeft);
                         int rj = UnionFind.Find(parent, j);
                         if (rj == root)
                             continue;
@@ -258,8 +262,10 @@ namespace RealtimeDestruction.Core
 
                 // Insert i into its own cell.
                 int own = (int)(HashCell(cx, cy, cz) & (uint)mask);
+                int slotsLeft = mask + 1;
                 while (true)
                 {
+                    KernelChecks.Step(ref slotsLeft);
                     if (heads[own] < 0)
                     {
                         keys[own] = new int3(cx, cy, cz);
