@@ -67,8 +67,9 @@ namespace RealtimeDestruction.Core
             double rx = 0.0, ry = 0.0, rz = 0.0;
             for (int t = 0; t < triangles; t++)
             {
-                if (IsValid(indices, t, vertexCount))
+                if (IsValid(indices, indexCount, t, vertexCount))
                 {
+                    KernelChecks.Index(indices[3 * t], vertexCount);
                     float3 r = positions[indices[3 * t]];
                     rx = r.x; ry = r.y; rz = r.z;
                     break;
@@ -78,8 +79,11 @@ namespace RealtimeDestruction.Core
             double i0 = 0, i1 = 0, i2 = 0, i3 = 0, i4 = 0, i5 = 0, i6 = 0, i7 = 0, i8 = 0, i9 = 0;
             for (int t = 0; t < triangles; t++)
             {
-                if (!IsValid(indices, t, vertexCount))
+                if (!IsValid(indices, indexCount, t, vertexCount))
                     continue;
+                KernelChecks.Index(indices[3 * t], vertexCount);
+                KernelChecks.Index(indices[3 * t + 1], vertexCount);
+                KernelChecks.Index(indices[3 * t + 2], vertexCount);
                 float3 p0 = positions[indices[3 * t]];
                 float3 p1 = positions[indices[3 * t + 1]];
                 float3 p2 = positions[indices[3 * t + 2]];
@@ -171,8 +175,10 @@ namespace RealtimeDestruction.Core
             };
         }
 
-        static bool IsValid(int* indices, int t, int vertexCount)
+        // Whether triangle t of the indexCount indices has all three corners in [0, vertexCount).
+        static bool IsValid(int* indices, int indexCount, int t, int vertexCount)
         {
+            KernelChecks.Range(3 * t, 3, indexCount);
             return (uint)indices[3 * t] < (uint)vertexCount && (uint)indices[3 * t + 1] < (uint)vertexCount &&
                    (uint)indices[3 * t + 2] < (uint)vertexCount;
         }

@@ -45,8 +45,11 @@ namespace RealtimeDestruction.Core
             int triangles = indexCount / 3;
             for (int t = 0; t < triangles; t++)
             {
-                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
+                if (!Triangle(indices, indexCount, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
+                KernelChecks.Index(ia, vertexCount);
+                KernelChecks.Index(ib, vertexCount);
+                KernelChecks.Index(ic, vertexCount);
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 // dot(a, cross(b, c)), every product in double.
                 double cx = (double)b.y * c.z - (double)b.z * c.y;
@@ -87,8 +90,11 @@ namespace RealtimeDestruction.Core
             int triangles = indexCount / 3;
             for (int t = 0; t < triangles; t++)
             {
-                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
+                if (!Triangle(indices, indexCount, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
+                KernelChecks.Index(ia, vertexCount);
+                KernelChecks.Index(ib, vertexCount);
+                KernelChecks.Index(ic, vertexCount);
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 double ux = (double)b.x - a.x, uy = (double)b.y - a.y, uz = (double)b.z - a.z;
                 double vx = (double)c.x - a.x, vy = (double)c.y - a.y, vz = (double)c.z - a.z;
@@ -116,7 +122,10 @@ namespace RealtimeDestruction.Core
         {
             Aabb box = Aabb.Empty;
             for (int i = 0; i < count; i++)
+            {
+                KernelChecks.Index(i, count);
                 box.Encapsulate(positions[i]);
+            }
             return box;
         }
 
@@ -188,6 +197,7 @@ namespace RealtimeDestruction.Core
                 return report;
             }
             scratch.Ids.ResizeUninitialized(vertexCount);
+            KernelChecks.Range(0, vertexCount, scratch.Ids.Length);
             int* ids = (int*)scratch.Ids.GetUnsafePtr();
             int welded = weldTolerance > 0f
                 ? PositionWelder.Weld(positions, vertexCount, weldTolerance, ids, toleranceAllocator)
@@ -217,6 +227,14 @@ namespace RealtimeDestruction.Core
             int* stamp = (int*)scratch.Stamp.GetUnsafePtr();
             int2* uses = (int2*)scratch.Uses.GetUnsafePtr(); // x: uses low->high, y: high->low
             int* parent = (int*)scratch.Components.GetUnsafePtr();
+            // The lists' lengths bound every index the passes compute (checks-only: unused where checks are off).
+            int startLength = scratch.Start.Length, entriesLength = scratch.Entries.Length;
+            int stampLength = scratch.Stamp.Length, usesLength = scratch.Uses.Length;
+            int parentLength = scratch.Components.Length;
+            KernelChecks.Range(0, welded + 1, startLength);
+            KernelChecks.Range(0, welded, stampLength);
+            KernelChecks.Range(0, welded, usesLength);
+            KernelChecks.Range(0, welded, parentLength);
             UnsafeUtility.MemClear(start, (long)(welded + 1) * sizeof(int));
             UnsafeUtility.MemSet(stamp, 0xFF, (long)welded * sizeof(int));
             // parent[w] = -1 marks a welded position no counted triangle uses.
@@ -226,55 +244,85 @@ namespace RealtimeDestruction.Core
             // Pass 1: classify triangles, count edges per bucket, join components.
             for (int t = 0; t < triangles; t++)
             {
-                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
+                if (!Triangle(indices, 3 * triangles, t, vertexCount, out int ia, out int ib, out int ic))
                 {
                     report.InvalidTriangles++;
                     continue;
                 }
+                KernelChecks.Index(ia, vertexCount);
+                KernelChecks.Index(ib, vertexCount);
+                KernelChecks.Index(ic, vertexCount);
                 int a = ids[ia], b = ids[ib], c = ids[ic];
                 if (a == b || b == c || c == a)
                 {
                     report.DegenerateTriangles++;
                     continue;
                 }
-                start[math.min(a, b) + 1]++;
-                start[math.min(b, c) + 1]++;
-                start[math.min(c, a) + 1]++;
+                int ab = math.min(a, b) + 1, bc = math.min(b, c) + 1, ca = math.min(c, a) + 1;
+                KernelChecks.Index(ab, startLength);
+                KernelChecks.Index(bc, startLength);
+                KernelChecks.Index(ca, startLength);
+                start[ab]++;
+                start[bc]++;
+                start[ca]++;
 
                 if (!components)
                     continue;
+                KernelChecks.Index(a, parentLength);
+                KernelChecks.Index(b, parentLength);
+                KernelChecks.Index(c, parentLength);
                 if (parent[a] < 0) { parent[a] = a; report.UsedVertexCount++; }
                 if (parent[b] < 0) { parent[b] = b; report.UsedVertexCount++; }
                 if (parent[c] < 0) { parent[c] = c; report.UsedVertexCount++; }
-                UnionFind.UnionByLowestIndex(parent, a, b);
-                UnionFind.UnionByLowestIndex(parent, a, c);
+                UnionFind.UnionByLowestIndex(parent, parentLength, a, b);
+                UnionFind.UnionByLowestIndex(parent, parentLength, a, c);
             }
             for (int w = 0; w < welded; w++)
-                start[w + 1] += start[w];
+            {
+                int after = w + 1;
+                KernelChecks.Index(w, startLength);
+                KernelChecks.Index(after, startLength);
+                start[after] += start[w];
+            }
 
             // Pass 2: fill the buckets (start[w] runs up to the next bucket's start, then is shifted back).
             for (int t = 0; t < triangles; t++)
             {
-                if (!Triangle(indices, t, vertexCount, out int ia, out int ib, out int ic))
+                if (!Triangle(indices, 3 * triangles, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
+                KernelChecks.Index(ia, vertexCount);
+                KernelChecks.Index(ib, vertexCount);
+                KernelChecks.Index(ic, vertexCount);
                 int a = ids[ia], b = ids[ib], c = ids[ic];
                 if (a == b || b == c || c == a)
                     continue;
-                AddEntry(start, entries, a, b);
-                AddEntry(start, entries, b, c);
-                AddEntry(start, entries, c, a);
+                AddEntry(start, startLength, entries, entriesLength, a, b);
+                AddEntry(start, startLength, entries, entriesLength, b, c);
+                AddEntry(start, startLength, entries, entriesLength, c, a);
             }
             for (int w = welded; w > 0; w--)
-                start[w] = start[w - 1];
+            {
+                int before = w - 1;
+                KernelChecks.Index(w, startLength);
+                KernelChecks.Index(before, startLength);
+                start[w] = start[before];
+            }
             start[0] = 0;
 
             // Pass 3: per bucket (edges whose smaller id is w), tally each distinct larger id's uses.
             for (int w = 0; w < welded; w++)
             {
-                int begin = start[w], end = start[w + 1];
+                int after = w + 1;
+                KernelChecks.Index(w, startLength);
+                KernelChecks.Index(after, startLength);
+                int begin = start[w], end = start[after];
+                KernelChecks.Range(begin, end - begin, entriesLength);
                 for (int i = begin; i < end; i++)
                 {
+                    KernelChecks.Index(i, entriesLength);
                     int m = entries[i] >> 1;
+                    KernelChecks.Index(m, stampLength);
+                    KernelChecks.Index(m, usesLength);
                     if (stamp[m] != w)
                     {
                         stamp[m] = w;
@@ -287,7 +335,10 @@ namespace RealtimeDestruction.Core
                 }
                 for (int i = begin; i < end; i++)
                 {
+                    KernelChecks.Index(i, entriesLength);
                     int m = entries[i] >> 1;
+                    KernelChecks.Index(m, stampLength);
+                    KernelChecks.Index(m, usesLength);
                     if (stamp[m] != w)
                         continue; // already counted
                     stamp[m] = ~w;
@@ -307,15 +358,20 @@ namespace RealtimeDestruction.Core
 
             if (components)
                 for (int w = 0; w < welded; w++)
+                {
+                    KernelChecks.Index(w, parentLength);
                     if (parent[w] == w)
                         report.Components++;
+                }
 
         }
 
-        // The corners of triangle t; false when one is outside [0, vertexCount): every measure skips that triangle.
+        // The corners of triangle t of the indexCount indices; false when one is outside [0, vertexCount): every
+        // measure skips that triangle.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static bool Triangle(int* indices, int t, int vertexCount, out int a, out int b, out int c)
+        static bool Triangle(int* indices, int indexCount, int t, int vertexCount, out int a, out int b, out int c)
         {
+            KernelChecks.Range(3 * t, 3, indexCount);
             a = indices[3 * t];
             b = indices[3 * t + 1];
             c = indices[3 * t + 2];
@@ -323,12 +379,17 @@ namespace RealtimeDestruction.Core
         }
 
         // Records the directed edge from -> to in the bucket of its smaller end: (larger end << 1) | (from < to).
-        static void AddEntry(int* start, int* entries, int from, int to)
+        // The lengths bound the checks only.
+        static void AddEntry(int* start, int startLength, int* entries, int entriesLength, int from, int to)
         {
             bool forward = from < to;
             int lo = forward ? from : to;
             int hi = forward ? to : from;
-            entries[start[lo]++] = (hi << 1) | (forward ? 1 : 0);
+            KernelChecks.Index(lo, startLength);
+            int slot = start[lo]++;
+            KernelChecks.Index(slot, entriesLength);
+            entries[slot] = (hi << 1) | (forward ? 1 : 0);
         }
+
     }
 }

@@ -130,6 +130,7 @@ namespace RealtimeDestruction.Core
                 return 0;
             int capacity = ExactPositionTable.Capacity(count);
             table.ResizeUninitialized(capacity);
+            KernelChecks.Range(0, capacity, table.Length);
             WeldExact(positions, count, ids, (int*)table.GetUnsafePtr(), capacity);
             return NumberClusters(ids, count);
         }
@@ -140,6 +141,7 @@ namespace RealtimeDestruction.Core
             int capacity = ExactPositionTable.Capacity(count);
             var table = new NativeList<int>(capacity, allocator);
             table.ResizeUninitialized(capacity);
+            KernelChecks.Range(0, capacity, table.Length);
             WeldExact(positions, count, parent, (int*)table.GetUnsafePtr(), capacity);
             table.Dispose();
         }
@@ -147,19 +149,27 @@ namespace RealtimeDestruction.Core
         static void WeldExact(float3* positions, int count, int* parent, int* slots, int capacity)
         {
             int mask = capacity - 1;
+            KernelChecks.Index(mask, capacity); // the mask's highest slot is in the table
             UnsafeUtility.MemSet(slots, 0xFF, (long)capacity * sizeof(int));
 
             for (int i = 0; i < count; i++)
             {
+                KernelChecks.Index(i, count);
                 float3 p = positions[i];
                 parent[i] = i;
                 if (!IsFinite(p))
                     continue;
                 int first = ExactPositionTable.Find(slots, mask, positions, p, out int slot);
                 if (first < 0)
+                {
+                    KernelChecks.Index(slot, capacity);
                     slots[slot] = i;
+                }
                 else
+                {
+                    KernelChecks.Index(first, i); // the first occurrence comes before i
                     parent[i] = first;
+                }
             }
         }
 
@@ -182,8 +192,11 @@ namespace RealtimeDestruction.Core
         {
             int unique = 0;
             for (int i = 0; i < count; i++)
+            {
+                KernelChecks.Index(i, count);
                 if (parent[i] == i && IsFinite(positions[i]))
                     unique++;
+            }
             if (unique < 2)
                 return;
 
@@ -198,6 +211,10 @@ namespace RealtimeDestruction.Core
             cellKeys.ResizeUninitialized(capacity);
             cellHeads.ResizeUninitialized(capacity);
             nextInCell.ResizeUninitialized(count);
+            KernelChecks.Range(0, capacity, cellKeys.Length);
+            KernelChecks.Range(0, capacity, cellHeads.Length);
+            KernelChecks.Range(0, count, nextInCell.Length);
+            KernelChecks.Index(mask, capacity); // the mask's highest slot is in the table
             int3* keys = (int3*)cellKeys.GetUnsafePtr();
             int* heads = (int*)cellHeads.GetUnsafePtr();
             int* next = (int*)nextInCell.GetUnsafePtr();
@@ -205,6 +222,7 @@ namespace RealtimeDestruction.Core
 
             for (int i = 0; i < count; i++)
             {
+                KernelChecks.Index(i, count);
                 if (parent[i] != i)
                     continue; // an exact duplicate: it follows its first occurrence
                 float3 p = positions[i];
@@ -217,12 +235,14 @@ namespace RealtimeDestruction.Core
                 int root = i; // i has not been united with anything yet
                 for (int corner = 0; corner < 8; corner++)
                 {
+                    KernelChecks.Index(corner, 8);
                     int x = cx + ((corner & 1) != 0 ? sx : 0);
                     int y = cy + ((corner & 2) != 0 ? sy : 0);
                     int z = cz + ((corner & 4) != 0 ? sz : 0);
                     int slot = (int)(HashCell(x, y, z) & (uint)mask);
                     int head = -1;
                     int probesLeft = mask + 1;
+                    KernelChecks.Index(slot, capacity);
                     while (heads[slot] >= 0)
                     {
                         KernelChecks.Step(ref probesLeft);
@@ -233,12 +253,14 @@ namespace RealtimeDestruction.Core
                             break;
                         }
                         slot = (slot + 1) & mask;
+                        KernelChecks.Index(slot, capacity);
                     }
                     int chainLeft = count;
                     for (int j = head; j >= 0; j = next[j])
                     {
                         KernelChecks.Step(ref chainLeft);
-                        int rj = UnionFind.Find(parent, j);
+                        KernelChecks.Index(j, count);
+                        int rj = UnionFind.Find(parent, count, j);
                         if (rj == root)
                             continue;
                         float3 q = positions[j];
@@ -266,6 +288,7 @@ namespace RealtimeDestruction.Core
                 while (true)
                 {
                     KernelChecks.Step(ref slotsLeft);
+                    KernelChecks.Index(own, capacity);
                     if (heads[own] < 0)
                     {
                         keys[own] = new int3(cx, cy, cz);
@@ -296,7 +319,9 @@ namespace RealtimeDestruction.Core
             int next = 0;
             for (int i = 0; i < count; i++)
             {
+                KernelChecks.Index(i, count);
                 int p = idsOrParents[i];
+                KernelChecks.Index(p, i + 1); // a parent is never after its vertex
                 idsOrParents[i] = p == i ? next++ : idsOrParents[p];
             }
             return next;

@@ -5,7 +5,7 @@ namespace RealtimeDestruction.Core
     /// Disjoint sets over a caller-owned array <c>parent</c> of one int per element, with path halving (every visited
     /// element skips to its grandparent). Two forms, by what a root holds:
     /// <list type="bullet">
-    /// <item>Lowest-index form (<see cref="Find(int*, int)"/>, <see cref="UnionByLowestIndex"/>): a root is its own
+    /// <item>Lowest-index form (<see cref="Find(int*, int, int)"/>, <see cref="UnionByLowestIndex"/>): a root is its own
     /// parent, start with parent[i] = i; a set's root is its lowest element, so parent[i] &lt;= i throughout and a
     /// set's root is the same whatever the order of the unions (the welders number clusters by it).</item>
     /// <item>Sized form (<see cref="FindSized"/>, <see cref="LinkBySize"/>, <see cref="UnionBySize"/>): a root holds
@@ -16,24 +16,31 @@ namespace RealtimeDestruction.Core
     /// </summary>
     internal static unsafe class UnionFind
     {
-        /// <summary>The root of <paramref name="i"/>'s set in the lowest-index form.</summary>
-        public static int Find(int* parent, int i)
+        /// <summary>The root of <paramref name="i"/>'s set in the lowest-index form, over <paramref name="count"/>
+        /// elements (the count only bounds the checks).</summary>
+        public static int Find(int* parent, int count, int i)
         {
+            KernelChecks.Index(i, count);
+            int steps = count;
             while (parent[i] != i)
             {
-                int grand = parent[parent[i]];
+                KernelChecks.Step(ref steps);
+                int p = parent[i];
+                KernelChecks.Index(p, count);
+                int grand = parent[p];
+                KernelChecks.Index(grand, count);
                 parent[i] = grand;
                 i = grand;
             }
             return i;
         }
 
-        /// <summary>Joins the sets of <paramref name="a"/> and <paramref name="b"/> in the lowest-index form: the
-        /// lower of the two roots becomes the root of both.</summary>
-        public static void UnionByLowestIndex(int* parent, int a, int b)
+        /// <summary>Joins the sets of <paramref name="a"/> and <paramref name="b"/> in the lowest-index form, over
+        /// <paramref name="count"/> elements: the lower of the two roots becomes the root of both.</summary>
+        public static void UnionByLowestIndex(int* parent, int count, int a, int b)
         {
-            int ra = Find(parent, a);
-            int rb = Find(parent, b);
+            int ra = Find(parent, count, a);
+            int rb = Find(parent, count, b);
             if (ra == rb)
                 return;
             if (ra < rb)
