@@ -80,6 +80,23 @@ namespace RealtimeDestruction.Tests.DotNet.Diagnostics
             }
         }
 
+        // The lowest-index union-find (the edge analysis' components, the tolerance weld) walks parents through a raw
+        // pointer: a parent outside the array fails as an exception, whichever end of the walk it is met at.
+        [Test]
+        public unsafe void UnionFind_LowestIndexParentOutsideTheArray_Throws()
+        {
+            int* parent = stackalloc int[3];
+            parent[0] = 0;
+            parent[1] = 0;
+            parent[2] = 1 << 20;
+            int* p = parent;
+            Assert.That(UnionFind.Find(p, 3, 1), Is.EqualTo(0));
+            Assert.That(() => UnionFind.Find(p, 3, 2), Throws.TypeOf<IndexOutOfRangeException>());
+            Assert.That(() => UnionFind.Find(p, 3, 3), Throws.TypeOf<IndexOutOfRangeException>());
+            parent[2] = -1;
+            Assert.That(() => UnionFind.UnionByLowestIndex(p, 3, 1, 2), Throws.TypeOf<IndexOutOfRangeException>());
+        }
+
         [Test]
         public void Symbol_IsDefinedForEveryConfigurationButBenchmark()
         {
