@@ -81,12 +81,13 @@ namespace RealtimeDestruction.Core
             {
                 if (!IsValid(indices, indexCount, t, vertexCount))
                     continue;
-                KernelChecks.Index(indices[3 * t], vertexCount);
-                KernelChecks.Index(indices[3 * t + 1], vertexCount);
-                KernelChecks.Index(indices[3 * t + 2], vertexCount);
-                float3 p0 = positions[indices[3 * t]];
-                float3 p1 = positions[indices[3 * t + 1]];
-                float3 p2 = positions[indices[3 * t + 2]];
+                int ia = indices[3 * t], ib = indices[3 * t + 1], ic = indices[3 * t + 2];
+                KernelChecks.Index(ia, vertexCount);
+                KernelChecks.Index(ib, vertexCount);
+                KernelChecks.Index(ic, vertexCount);
+                float3 p0 = positions[ia];
+                float3 p1 = positions[ib];
+                float3 p2 = positions[ic];
                 double x0 = p0.x - rx, y0 = p0.y - ry, z0 = p0.z - rz;
                 double x1 = p1.x - rx, y1 = p1.y - ry, z1 = p1.z - rz;
                 double x2 = p2.x - rx, y2 = p2.y - ry, z2 = p2.z - rz;
