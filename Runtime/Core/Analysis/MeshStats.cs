@@ -47,9 +47,6 @@ namespace RealtimeDestruction.Core
             {
                 if (!Triangle(indices, indexCount, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
-                KernelChecks.Index(ia, vertexCount);
-                KernelChecks.Index(ib, vertexCount);
-                KernelChecks.Index(ic, vertexCount);
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 // dot(a, cross(b, c)), every product in double.
                 double cx = (double)b.y * c.z - (double)b.z * c.y;
@@ -92,9 +89,6 @@ namespace RealtimeDestruction.Core
             {
                 if (!Triangle(indices, indexCount, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
-                KernelChecks.Index(ia, vertexCount);
-                KernelChecks.Index(ib, vertexCount);
-                KernelChecks.Index(ic, vertexCount);
                 float3 a = positions[ia], b = positions[ib], c = positions[ic];
                 double ux = (double)b.x - a.x, uy = (double)b.y - a.y, uz = (double)b.z - a.z;
                 double vx = (double)c.x - a.x, vy = (double)c.y - a.y, vz = (double)c.z - a.z;
@@ -249,9 +243,6 @@ namespace RealtimeDestruction.Core
                     report.InvalidTriangles++;
                     continue;
                 }
-                KernelChecks.Index(ia, vertexCount);
-                KernelChecks.Index(ib, vertexCount);
-                KernelChecks.Index(ic, vertexCount);
                 int a = ids[ia], b = ids[ib], c = ids[ic];
                 if (a == b || b == c || c == a)
                 {
@@ -290,9 +281,6 @@ namespace RealtimeDestruction.Core
             {
                 if (!Triangle(indices, 3 * triangles, t, vertexCount, out int ia, out int ib, out int ic))
                     continue;
-                KernelChecks.Index(ia, vertexCount);
-                KernelChecks.Index(ib, vertexCount);
-                KernelChecks.Index(ic, vertexCount);
                 int a = ids[ia], b = ids[ib], c = ids[ic];
                 if (a == b || b == c || c == a)
                     continue;
@@ -375,7 +363,15 @@ namespace RealtimeDestruction.Core
             a = indices[3 * t];
             b = indices[3 * t + 1];
             c = indices[3 * t + 2];
-            return (uint)a < (uint)vertexCount && (uint)b < (uint)vertexCount && (uint)c < (uint)vertexCount;
+            bool inside = (uint)a < (uint)vertexCount && (uint)b < (uint)vertexCount && (uint)c < (uint)vertexCount;
+            // The corners the caller will read, checked apart from the test above (checks-only).
+            if (inside)
+            {
+                KernelChecks.Index(a, vertexCount);
+                KernelChecks.Index(b, vertexCount);
+                KernelChecks.Index(c, vertexCount);
+            }
+            return inside;
         }
 
         // Records the directed edge from -> to in the bucket of its smaller end: (larger end << 1) | (from < to).
@@ -390,6 +386,5 @@ namespace RealtimeDestruction.Core
             KernelChecks.Index(slot, entriesLength);
             entries[slot] = (hi << 1) | (forward ? 1 : 0);
         }
-
     }
 }
