@@ -6,6 +6,9 @@
 // (enough to give a ConvertExistingDataToNativeArray view its own handle). The other real members the container
 // stand-ins need (secondary version, static safety ids, ...) are internal: Unity.Collections reaches them through
 // InternalsVisibleTo, and the package itself does not call them.
+// Stand-in-only internals with no Unity counterpart (Unity does this natively): TrackedSlot, CheckDisposeAfter,
+// TypeName, BeginDeferredRelease/EndDeferredRelease and the checks they call; the public members and the internal
+// ones named above mirror the bindings file's signatures.
 // Modelled: the "deallocated / invalidated" part of the safety system, a job copy's access as the scheduler
 // restricts it (UnityStandIns.JobAccessRestriction: [ReadOnly] and [WriteOnly] job fields), and the job debugger's
 // readers and writers (UnityStandIns.JobSafetyTracker: races between unsynced jobs, the main thread touching what an
